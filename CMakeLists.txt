@@ -48,6 +48,9 @@ find_package(fcl REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# TinyXML, urdfdom's XML parser (libtinyxml-dev comes with liburdfdom-dev): line numbers of XML errors.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TinyXML REQUIRED IMPORTED_TARGET tinyxml)
 # omplConfig also lists Boost's development .so links (needing extra -dev packages); libompl
 # already records its Boost runtime dependencies, so link OMPL itself only.
 set(RNSPLAN_OMPL_LIBRARIES ${OMPL_LIBRARIES})
@@ -68,7 +71,8 @@ target_include_directories(rnsplan_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJE
 # Third-party headers are system headers: their warnings are not ours.
 target_include_directories(rnsplan_core SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(rnsplan_core PUBLIC Eigen3::Eigen fcl nlohmann_json::nlohmann_json
-                                          ${RNSPLAN_OMPL_LIBRARIES} ${urdfdom_LIBRARIES})
+                                          ${RNSPLAN_OMPL_LIBRARIES} ${urdfdom_LIBRARIES}
+                                   PRIVATE PkgConfig::TinyXML)
 target_compile_options(rnsplan_core PRIVATE ${RNSPLAN_WARNINGS})
 target_compile_definitions(rnsplan_core PUBLIC RNSPLAN_VERSION="${PROJECT_VERSION}")
 

@@ -20,11 +20,6 @@
 #include "model/robot_model.hpp"
 #include "model/urdf_loader.hpp"
 
-// urdfdom 3.0 accepts a joint whose parent and child are the same link and then keeps that link
-// in its own child list (a shared_ptr cycle), so the parsed model is never freed: a leak inside
-// liburdfdom_model, not in rnsplan. LeakSanitizer reads this hook at start-up.
-extern "C" const char* __lsan_default_suppressions() { return "leak:liburdfdom_model.so\n"; }
-
 namespace {
 
 [[noreturn]] void bug(const char* step, const char* what) {

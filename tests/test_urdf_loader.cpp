@@ -378,16 +378,21 @@ TEST(UrdfLoader, UnreadableFile) {
   EXPECT_NE(e.find("cannot read"), std::string::npos) << e;
 }
 
-TEST(UrdfLoader, MalformedXmlNamesTheFile) {
+TEST(UrdfLoader, MalformedXmlNamesTheFileAndTheLine) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rnsplan_test_malformed";
   std::filesystem::create_directories(dir);
   const std::string file = (dir / "broken.urdf").string();
-  std::ofstream(file) << "<robot name=\"r\"><link name=\"base\">";
-  const std::string e = inputError([&] { loadUrdfFile(file); });
-  std::filesystem::remove_all(dir);
-  EXPECT_EQ(e.rfind(file + ": ", 0), 0u) << e;
+  // Line 3 holds a tag that is never closed.
+  std::ofstream(file) << "<robot name=\"r\">\n  <link name=\"base\"/>\n  <link name=\"l1\" <visual/></link>\n</robot>\n";
+  std::string e = inputError([&] { loadUrdfFile(file); });
+  EXPECT_EQ(e.rfind(file + ": line 3, column ", 0), 0u) << e;
   EXPECT_NE(e.find("not a valid URDF"), std::string::npos) << e;
   EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;
+  // Well-formed XML that is not a valid URDF has no XML error to point at.
+  std::ofstream(file) << "<robot name=\"r\"><link name=\"base\"/><link name=\"other\"/></robot>";
+  e = inputError([&] { loadUrdfFile(file); });
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(e.rfind(file + ": not a valid URDF", 0), 0u) << e;
 }
 
 TEST(UrdfLoader, BadInertialsNameTheLink) {

@@ -3,6 +3,7 @@
 #include "model/urdf_loader.hpp"
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
@@ -39,6 +40,36 @@ urdf::ModelInterfaceSharedPtr parseWithCapturedErrors(const std::string& xml, st
   console_bridge::restorePreviousOutputHandler();
   error = handler.first_error;
   return parsed;
+}
+
+// urdfdom links a parsed tree by shared_ptr from parent to child lists; a joint whose parent and
+// child are the same link puts that link into its own list, a cycle that never frees. Emptying the
+// child lists when the parsed model goes out of scope frees every model, valid or not.
+class ParsedUrdf {
+ public:
+  explicit ParsedUrdf(urdf::ModelInterfaceSharedPtr model) : model_(std::move(model)) {}
+  ~ParsedUrdf() {
+    if (!model_) return;
+    for (auto& entry : model_->links_) {
+      entry.second->child_links.clear();
+      entry.second->child_joints.clear();
+    }
+  }
+  ParsedUrdf(const ParsedUrdf&) = delete;
+  ParsedUrdf& operator=(const ParsedUrdf&) = delete;
+  const urdf::ModelInterface* get() const { return model_.get(); }
+
+ private:
+  urdf::ModelInterfaceSharedPtr model_;
+};
+
+// "line L, column C" of the first XML syntax error, or empty when the XML itself is well formed
+// (urdfdom does not say where; TinyXML, the parser it uses, does).
+std::string xmlErrorPlace(const std::string& xml) {
+  TiXmlDocument document;
+  document.Parse(xml.c_str());
+  if (!document.Error() || document.ErrorRow() <= 0) return "";
+  return "line " + std::to_string(document.ErrorRow()) + ", column " + std::to_string(document.ErrorCol());
 }
 
 Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
@@ -320,10 +351,11 @@ class Builder {
 RobotModel loadUrdfString(const std::string& xml, const std::string& source,
                           const UrdfLoadOptions& options, const std::string& base_dir) {
   std::string error;
-  urdf::ModelInterfaceSharedPtr parsed = parseWithCapturedErrors(xml, error);
-  if (!parsed)
-    throw InputError(source, "", "not a valid URDF" + (error.empty() ? std::string() : ": " + error));
-  return Builder(*parsed, source, base_dir, options).build();
+  const ParsedUrdf parsed(parseWithCapturedErrors(xml, error));
+  if (!parsed.get())
+    throw InputError(source, xmlErrorPlace(xml),
+                     "not a valid URDF" + (error.empty() ? std::string() : ": " + error));
+  return Builder(*parsed.get(), source, base_dir, options).build();
 }
 
 RobotModel loadUrdfFile(const std::string& path, const UrdfLoadOptions& options) {
