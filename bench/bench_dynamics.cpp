@@ -1,5 +1,5 @@
 // Google Benchmark of the dynamics hot paths, one set per robot found in robots/<name>/<name>.urdf:
-// BM_MassMatrix (crba), BM_RnsProjector (Hbar and P from q), BM_Gjm (generalized Jacobian of
+// BM_MassMatrix (crba), BM_AngularCoupling (Hbar from q), BM_RnsProjector (Hbar and P from q), BM_Gjm (generalized Jacobian of
 // the end-effector frame), BM_Rnea and BM_ForwardDynamics. Configurations are random within the
 // joint limits (fixed seed) and cycled, so data-dependent work (the SVD's sweeps) is averaged.
 // Target: BM_RnsProjector/servicer7 (10 moving joints) under 1 us.
@@ -72,76 +72,53 @@ Case makeCase(std::shared_ptr<const RobotModel> model) {
   return c;
 }
 
-void label(benchmark::State& state, const Case& c) {
+// Times fn(workspace, k) for configuration k = 0, 1, ... cycling; fn returns a pointer to its
+// result, which the compiler must then assume is read.
+template <class F>
+void cycle(benchmark::State& state, const Case& c, F fn) {
+  Workspace ws(*c.model);
+  int k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(fn(ws, k));
+    benchmark::ClobberMemory();
+    k = (k + 1) % kConfigurations;
+  }
   state.SetLabel(std::to_string(c.model->numJoints()) + " joints");
 }
 
 void massMatrix(benchmark::State& state, const Case& c) {
-  Workspace ws(*c.model);
-  int k = 0;
-  for (auto _ : state) {
-    const Eigen::MatrixXd& H = rnsplan::crba(*c.model, ws, c.q[k]);
-    benchmark::DoNotOptimize(H.data());
-    benchmark::ClobberMemory();
-    k = (k + 1) % kConfigurations;
-  }
-  label(state, c);
+  cycle(state, c, [&](Workspace& ws, int k) { return rnsplan::crba(*c.model, ws, c.q[k]).data(); });
+}
+
+void angularCoupling(benchmark::State& state, const Case& c) {
+  cycle(state, c, [&](Workspace& ws, int k) { return rnsplan::angularCoupling(*c.model, ws, c.q[k]).data(); });
 }
 
 void rnsProjector(benchmark::State& state, const Case& c) {
-  Workspace ws(*c.model);
-  int k = 0;
-  for (auto _ : state) {
-    const Eigen::MatrixXd& P = rnsplan::rnsProjector(*c.model, ws, c.q[k]);
-    benchmark::DoNotOptimize(P.data());
-    benchmark::ClobberMemory();
-    k = (k + 1) % kConfigurations;
-  }
-  label(state, c);
+  cycle(state, c, [&](Workspace& ws, int k) { return rnsplan::rnsProjector(*c.model, ws, c.q[k]).data(); });
 }
 
 void gjm(benchmark::State& state, const Case& c) {
-  Workspace ws(*c.model);
-  int k = 0;
-  for (auto _ : state) {
-    const rnsplan::Matrix6Xd& Jg = rnsplan::generalizedJacobian(*c.model, ws, c.q[k], c.frame);
-    benchmark::DoNotOptimize(Jg.data());
-    benchmark::ClobberMemory();
-    k = (k + 1) % kConfigurations;
-  }
+  cycle(state, c, [&](Workspace& ws, int k) { return rnsplan::generalizedJacobian(*c.model, ws, c.q[k], c.frame).data(); });
   state.SetLabel(std::to_string(c.model->numJoints()) + " joints, frame " + c.model->frames()[c.frame].name);
 }
 
 void rnea(benchmark::State& state, const Case& c) {
-  Workspace ws(*c.model);
   const rnsplan::Vector6d dnu0 = rnsplan::Vector6d::Constant(0.01);
   const Eigen::VectorXd ddq = Eigen::VectorXd::Constant(c.model->numJoints(), 0.1);
-  int k = 0;
-  for (auto _ : state) {
-    const Eigen::VectorXd& f = rnsplan::rnea(*c.model, ws, c.q[k], c.nu0[k], c.dq[k], dnu0, ddq);
-    benchmark::DoNotOptimize(f.data());
-    benchmark::ClobberMemory();
-    k = (k + 1) % kConfigurations;
-  }
-  label(state, c);
+  cycle(state, c, [&](Workspace& ws, int k) {
+    return rnsplan::rnea(*c.model, ws, c.q[k], c.nu0[k], c.dq[k], dnu0, ddq).data();
+  });
 }
 
 void forwardDynamics(benchmark::State& state, const Case& c) {
-  Workspace ws(*c.model);
   std::vector<rnsplan::FreeFloatingState> states(kConfigurations);
   for (int k = 0; k < kConfigurations; ++k) {
     states[k].q = c.q[k];
     states[k].dq = c.dq[k];
     states[k].nu0 = c.nu0[k];
   }
-  int k = 0;
-  for (auto _ : state) {
-    const Eigen::VectorXd& a = rnsplan::forwardDynamics(*c.model, ws, states[k], c.tau[k]);
-    benchmark::DoNotOptimize(a.data());
-    benchmark::ClobberMemory();
-    k = (k + 1) % kConfigurations;
-  }
-  label(state, c);
+  cycle(state, c, [&](Workspace& ws, int k) { return rnsplan::forwardDynamics(*c.model, ws, states[k], c.tau[k]).data(); });
 }
 
 }  // namespace
@@ -170,6 +147,7 @@ int main(int argc, char** argv) {
     }
     const std::shared_ptr<Case> c = cases.back();
     benchmark::RegisterBenchmark(("BM_MassMatrix/" + name).c_str(), [c](benchmark::State& s) { massMatrix(s, *c); });
+    benchmark::RegisterBenchmark(("BM_AngularCoupling/" + name).c_str(), [c](benchmark::State& s) { angularCoupling(s, *c); });
     benchmark::RegisterBenchmark(("BM_RnsProjector/" + name).c_str(), [c](benchmark::State& s) { rnsProjector(s, *c); });
     benchmark::RegisterBenchmark(("BM_Gjm/" + name).c_str(), [c](benchmark::State& s) { gjm(s, *c); });
     benchmark::RegisterBenchmark(("BM_Rnea/" + name).c_str(), [c](benchmark::State& s) { rnea(s, *c); });

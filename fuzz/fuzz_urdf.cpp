@@ -20,6 +20,13 @@
 #include "model/robot_model.hpp"
 #include "model/urdf_loader.hpp"
 
+// urdfdom 3.0 links its parsed tree by shared_ptr child lists, so a kinematic loop is a reference
+// cycle. The loader frees every model urdfdom returns (it empties those lists), but when the loop
+// comes with a second root link urdfdom itself gives up and drops the model without breaking the
+// cycle: a leak inside liburdfdom_model that rnsplan never gets hold of. LeakSanitizer reads this
+// hook at start-up.
+extern "C" const char* __lsan_default_suppressions() { return "leak:liburdfdom_model.so\n"; }
+
 namespace {
 
 [[noreturn]] void bug(const char* step, const char* what) {

@@ -367,6 +367,9 @@ TEST_P(DynamicsOnRobot, RnsMotionLeavesTheAttitudeAlone) {
     EXPECT_LE((P - P.transpose()).cwiseAbs().maxCoeff(), 1e-13);
     EXPECT_LE((P * P - P).cwiseAbs().maxCoeff(), 1e-13);
     EXPECT_NEAR(P.trace(), n() - expectedRank(), 1e-12);
+    // The singular values against a full SVD of Hbar (a second algorithm).
+    const Eigen::VectorXd sv = Eigen::JacobiSVD<MatrixXd>(MatrixXd(Hbar)).singularValues();
+    EXPECT_LE((ws.coupling_singular_values.head(sv.size()) - sv).norm(), 1e-12 * sv(0));
 
     // Any dq in the RNS leaves w0 at rounding level: |w0| < 1e-12 |dq| (PHYSICS.md sec. 5).
     // Reachable: Hbar P z is ~eps |Hbar| |z| for a backward-stable SVD, and Hw^-1 |Hbar| is

@@ -473,6 +473,16 @@ TEST(UrdfLoader, SelfParentedJointIsRefusedNotRecursedInto) {
   }
 }
 
+TEST(UrdfLoader, ClosedChainDetachedFromTheRootIsRefused) {
+  // Links a and b are each other's parent: urdfdom finds the single root "base" and accepts the
+  // file, but the walk from the root never reaches them.
+  const std::string xml = robot(link("base") + link("l1") + link("a") + link("b") + joint("j1", "revolute", "base", "l1") +
+                                joint("ab", "revolute", "a", "b") + joint("ba", "fixed", "b", "a", "0 0 0", "0 0 0", ""));
+  const std::string e = loadError(xml);
+  EXPECT_EQ(e.rfind("t.urdf: link \"a\": is not reached from the root link \"base\"", 0), 0u) << e;
+  EXPECT_NE(e.find("closed loop"), std::string::npos) << e;
+}
+
 TEST(UrdfLoader, FloatingAndPlanarJointsAreRefused) {
   for (const std::string type : {"floating", "planar"}) {
     const std::string e = loadError(robot(link("base") + link("l1") + joint("j1", type, "base", "l1")));

@@ -1,12 +1,21 @@
-// Hbar from composite inertias in O(n) (no joint-space block of H is needed), projector and
-// basis from the SVD of Hbar.
+// Hbar from composite inertias in O(n) (no joint-space block of H is needed), projector from a
+// QR of Hbar^T and its 3 x 3 factor, basis from the full SVD of Hbar.
 #include "dynamics/rns.hpp"
 
 #include <Eigen/Jacobi>
+#include <algorithm>
 #include "dynamics/crba.hpp"
 #include "dynamics/kinematics.hpp"
 
 namespace rnsplan {
+namespace {
+
+// sigma_min^2 / sigma_max^2 above which rank 3 is certain from the closed-form eigenvalues of
+// R^T R (their rounding is ~1e-15 of sigma_max^2); the reported sigma_min then carries a
+// relative error below ~1e-7.
+constexpr double kFullRankGramRatio = 1e-8;
+
+}  // namespace
 
 const Matrix3Xd& angularCoupling(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q) {
   forwardKinematics(model, ws, q);
@@ -24,19 +33,37 @@ const Eigen::MatrixXd& rnsProjector(const RobotModel& model, Workspace& ws, cons
   angularCoupling(model, ws, q);
   ws.coupling_singular_values.setZero();
   ws.coupling_rank = 0;
-  if (model.numJoints() == 0) return ws.P;  // no joint, no null space: P is 0 x 0
-  // Eigen's JacobiSVD on a matrix type with fixed maximum size: no heap allocation.
-  ws.coupling = ws.Hbar;
-  ws.svd.compute(ws.coupling, Eigen::ComputeThinV);
-  const Eigen::Index k = ws.svd.singularValues().size();
-  ws.coupling_singular_values.setZero();
-  ws.coupling_singular_values.head(k) = ws.svd.singularValues();
-  const double threshold = kCouplingRankTolerance * ws.coupling_singular_values(0);
-  ws.coupling_rank = 0;
-  while (ws.coupling_rank < k && ws.coupling_singular_values(ws.coupling_rank) > threshold) ++ws.coupling_rank;
-  const auto V = ws.svd.matrixV().leftCols(ws.coupling_rank);
+  const int n = model.numJoints();
+  if (n == 0) return ws.P;  // no joint, no null space: P is 0 x 0
+  // Hbar^T = Q R (Golub & Van Loan 5.2), R upper trapezoidal with m = min(n, 3) rows, padded to
+  // 3 x 3. Hbar and R have the same singular values, and Q maps R's row space onto Hbar's.
+  ws.coupling_qr.compute(ws.Hbar.transpose());
+  const int m = std::min(n, 3);
+  Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < m; ++i)
+    for (int j = i; j < 3; ++j) R(i, j) = ws.coupling_qr.matrixQR()(i, j);
+  // The eigenvalues of R^T R (closed form) are sigma^2 with absolute error ~eps sigma_max^2:
+  // when the smallest is clearly above that, Hbar has full rank 3 and Q's three columns span its
+  // row space. Otherwise the SVD of R decides the rank and gives the singular vectors.
+  ws.coupling_gram_eigen.computeDirect(R.transpose() * R, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d lambda = ws.coupling_gram_eigen.eigenvalues().reverse().cwiseMax(0.0);
+  ws.row_space.setZero(n, 3);
+  if (m == 3 && lambda(2) > kFullRankGramRatio * lambda(0)) {
+    ws.coupling_singular_values = lambda.cwiseSqrt();
+    ws.coupling_rank = 3;
+    ws.row_space.topRows<3>().setIdentity();
+  } else {
+    ws.coupling_r_svd.compute(R, Eigen::ComputeFullU);
+    ws.coupling_singular_values = ws.coupling_r_svd.singularValues();
+    const double threshold = kCouplingRankTolerance * ws.coupling_singular_values(0);
+    while (ws.coupling_rank < m && ws.coupling_singular_values(ws.coupling_rank) > threshold) ++ws.coupling_rank;
+    // Left singular vectors of R with a nonzero singular value lie in its first m coordinates.
+    ws.row_space.topRows(m) = ws.coupling_r_svd.matrixU().topRows(m);
+  }
+  ws.row_space.applyOnTheLeft(ws.coupling_qr.householderQ());
+  const auto V = ws.row_space.leftCols(ws.coupling_rank);
   ws.P.setIdentity();
-  ws.P.noalias() -= V * V.transpose();
+  ws.P.noalias() -= V.lazyProduct(V.transpose());  // coefficient-wise: n x n from rank <= 3
   return ws.P;
 }
 

@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <vector>
 
@@ -42,11 +44,16 @@ struct Workspace {
   Matrix3Xd Hbar;
   Eigen::Matrix3d Hw;
 
-  // rnsProjector: P = I - Hbar^+ Hbar (n x n), rank of Hbar and its singular values; the SVD
-  // works on a copy of Hbar with a fixed maximum size, so it never allocates.
-  using CouplingMatrix = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxMovingJoints>;
-  CouplingMatrix coupling;
-  Eigen::JacobiSVD<CouplingMatrix> svd;
+  // rnsProjector: P = I - Hbar^+ Hbar (n x n), rank of Hbar and its singular values. Householder
+  // QR Hbar^T = Q R (n x 3); the singular values of Hbar are those of the 3 x 3 factor R (from the
+  // eigenvalues of R^T R when Hbar is well conditioned, else from the SVD R = U S W^T, which also
+  // gives the row space Q U of a rank-deficient Hbar). row_space holds those orthonormal columns.
+  // Fixed maximum sizes, so nothing allocates.
+  using CouplingTranspose = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxMovingJoints, 3>;
+  Eigen::HouseholderQR<CouplingTranspose> coupling_qr;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> coupling_gram_eigen;
+  Eigen::JacobiSVD<Eigen::Matrix3d> coupling_r_svd;
+  CouplingTranspose row_space;
   Eigen::Vector3d coupling_singular_values = Eigen::Vector3d::Zero();
   int coupling_rank = 0;
   Eigen::MatrixXd P;

@@ -42,8 +42,8 @@ urdf::ModelInterfaceSharedPtr parseWithCapturedErrors(const std::string& xml, st
   return parsed;
 }
 
-// urdfdom links a parsed tree by shared_ptr from parent to child lists; a joint whose parent and
-// child are the same link puts that link into its own list, a cycle that never frees. Emptying the
+// urdfdom links a parsed tree by shared_ptr from parent to child lists; a kinematic loop (a joint
+// whose parent and child are the same link, or a closed chain) is a cycle that never frees. Emptying the
 // child lists when the parsed model goes out of scope frees every model, valid or not.
 class ParsedUrdf {
  public:
@@ -140,6 +140,14 @@ class Builder {
     bodies_[0].name = root->name;
     masses_.emplace_back();
     visit(*root, 0, Eigen::Isometry3d::Identity());
+    // Every link but the root has a parent in urdfdom's tree, so one the walk missed belongs to a
+    // closed chain detached from the root.
+    if (frames_.size() != urdf_.links_.size())
+      for (const auto& entry : urdf_.links_)
+        if (std::none_of(frames_.begin(), frames_.end(), [&](const Frame& f) { return f.name == entry.first; }))
+          throw InputError(source_, "link \"" + entry.first + "\"",
+                           "is not reached from the root link \"" + root->name +
+                               "\": its joints form a closed loop; a URDF must be a tree");
     for (std::size_t i = 0; i < bodies_.size(); ++i) bodies_[i].inertia = combine(masses_[i]);
     checkSubtreeMasses();
     if (static_cast<int>(bodies_.size()) - 1 > kMaxMovingJoints)
