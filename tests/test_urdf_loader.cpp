@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -301,6 +302,8 @@ std::string meshLink(const std::string& name, const std::string& uri) {
 }
 
 TEST(UrdfLoader, MeshPathsResolveAgainstTheUrdfDirectory) {
+  ::unsetenv("ROS_PACKAGE_PATH");
+  ::unsetenv("AMENT_PREFIX_PATH");
   const std::string xml =
       robot(meshLink("base", "meshes/a.stl") + meshLink("a", "../shared/b.stl") + meshLink("b", "file:///abs/c.stl") +
             meshLink("c", "package://pkg/d.stl") + meshLink("d", "/abs/e.stl") +
@@ -317,7 +320,7 @@ TEST(UrdfLoader, MeshPathsResolveAgainstTheUrdfDirectory) {
   EXPECT_EQ(path["base"], "/data/robots/x/meshes/a.stl");
   EXPECT_EQ(path["a"], "/data/robots/shared/b.stl");
   EXPECT_EQ(path["b"], "/abs/c.stl");
-  EXPECT_EQ(path["c"], "package://pkg/d.stl");  // kept as written: no ROS package lookup
+  EXPECT_EQ(path["c"], "package://pkg/d.stl");  // no package "pkg" anywhere: kept as written
   EXPECT_EQ(path["d"], "/abs/e.stl");
 
   // From a file, relative paths resolve against the file's directory.
@@ -329,6 +332,35 @@ TEST(UrdfLoader, MeshPathsResolveAgainstTheUrdfDirectory) {
   EXPECT_EQ(from_file.body(0).shapes[0].mesh_path, (dir / "meshes/a.stl").string());
   EXPECT_EQ(from_file.source(), file);
   std::filesystem::remove_all(dir);
+}
+
+TEST(UrdfLoader, PackageUrisResolveLikeRosTools) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / "rnsplan_test_packages";
+  fs::remove_all(root);
+  // A URDF inside its own package; a second package on ROS_PACKAGE_PATH; a third installed ROS 2 style.
+  for (const char* d : {"ws/src/my_robot/urdf", "ws/src/tools/meshes", "install/share/gripper"}) fs::create_directories(root / d);
+  const std::string file = (root / "ws/src/my_robot/urdf/r.urdf").string();
+  std::ofstream(file) << robot(meshLink("base", "package://my_robot/meshes/base.stl") +
+                               meshLink("a", "package://tools/meshes/a.stl") + meshLink("b", "package://gripper/b.stl") +
+                               meshLink("c", "package://nowhere/c.stl") + joint("j1", "revolute", "base", "a") +
+                               joint("j2", "revolute", "base", "b") + joint("j3", "revolute", "base", "c"));
+  ::setenv("ROS_PACKAGE_PATH", ("/nonexistent:" + (root / "ws/src").string()).c_str(), 1);
+  ::setenv("AMENT_PREFIX_PATH", (root / "install").string().c_str(), 1);
+  const RobotModel m = loadUrdfFile(file);
+  ::unsetenv("ROS_PACKAGE_PATH");
+  ::unsetenv("AMENT_PREFIX_PATH");
+  std::map<std::string, std::string> path;
+  for (const Body& b : m.bodies()) path[b.name] = b.shapes.at(0).mesh_path;
+  EXPECT_EQ(path["base"], (root / "ws/src/my_robot/meshes/base.stl").string());
+  EXPECT_EQ(path["a"], (root / "ws/src/tools/meshes/a.stl").string());
+  EXPECT_EQ(path["b"], (root / "install/share/gripper/b.stl").string());
+  EXPECT_EQ(path["c"], "package://nowhere/c.stl");
+  // Without the environment only the URDF's own package resolves.
+  const RobotModel bare = loadUrdfFile(file);
+  EXPECT_EQ(bare.body(0).shapes.at(0).mesh_path, path["base"]);
+  EXPECT_EQ(bare.body(1).shapes.at(0).mesh_path, "package://tools/meshes/a.stl");
+  fs::remove_all(root);
 }
 
 // ---- reaction wheels ---------------------------------------------------------------------------

@@ -53,6 +53,10 @@ class MeshCache {
 
  private:
   static BuiltShape load(const std::string& path, const Eigen::Vector3d& scale, const std::string& used_by) {
+    if (path.rfind("package://", 0) == 0)
+      throw InputError(path, "", "mesh of " + used_by + ": cannot resolve this URI: no folder of that "
+                                 "package name in ROS_PACKAGE_PATH, AMENT_PREFIX_PATH/share or above the "
+                                 "URDF (set ROS_PACKAGE_PATH, or give a path relative to the URDF)");
     if (path.find("://") != std::string::npos)
       throw InputError(path, "", "mesh of " + used_by + ": cannot resolve this URI (give a path "
                                  "relative to the URDF, or absolute)");

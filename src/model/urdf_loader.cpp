@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -317,11 +318,41 @@ class Builder {
 
   std::string resolveMesh(const std::string& uri) const {
     std::string path = uri;
-    const std::string file_scheme = "file://";
+    const std::string file_scheme = "file://", package_scheme = "package://";
     if (path.rfind(file_scheme, 0) == 0) path = path.substr(file_scheme.size());
-    if (path.find("://") != std::string::npos) return path;  // package:// kept as written
+    if (path.rfind(package_scheme, 0) == 0) return resolvePackageUri(path.substr(package_scheme.size()));
+    if (path.find("://") != std::string::npos) return path;  // another scheme: the scene refuses it
     const std::filesystem::path p(path);
     return p.is_absolute() ? path : (std::filesystem::path(base_dir_) / p).lexically_normal().string();
+  }
+
+  // "NAME/REST" of a package:// URI, resolved the way ROS tools find package NAME (by folder
+  // name here, not by reading package.xml): <dir>/NAME for a dir of ROS_PACKAGE_PATH (or dir itself
+  // when it is named NAME), <prefix>/share/NAME for a prefix of AMENT_PREFIX_PATH (ROS 2), else
+  // the nearest ancestor of the URDF's folder named NAME (a URDF inside its own package). Kept as
+  // written when none exists; the collision scene then names it.
+  std::string resolvePackageUri(const std::string& rest) const {
+    namespace fs = std::filesystem;
+    const std::string package = rest.substr(0, rest.find('/'));
+    const std::string inside = rest.size() > package.size() ? rest.substr(package.size() + 1) : "";
+    std::vector<fs::path> candidates;
+    const auto searchPath = [&](const char* variable, const char* subfolder) {
+      const char* value = std::getenv(variable);
+      std::stringstream list(value ? value : "");
+      for (std::string dir; std::getline(list, dir, ':');) {
+        if (dir.empty()) continue;
+        if (fs::path(dir).filename() == package) candidates.emplace_back(dir);
+        candidates.push_back(fs::path(dir) / subfolder / package);
+      }
+    };
+    searchPath("ROS_PACKAGE_PATH", "");
+    searchPath("AMENT_PREFIX_PATH", "share");
+    for (fs::path dir = fs::absolute(base_dir_).lexically_normal(); dir.has_relative_path(); dir = dir.parent_path())
+      if (dir.filename() == package) candidates.push_back(dir);
+    std::error_code ec;
+    for (const fs::path& dir : candidates)
+      if (fs::is_directory(dir, ec)) return (dir / inside).lexically_normal().string();
+    return "package://" + rest;
   }
 
   void checkSubtreeMasses() const {
