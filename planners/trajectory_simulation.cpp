@@ -22,6 +22,8 @@ constexpr int kMinStepsPerInterval = 10;
 constexpr double kStartTolerance = 1e-6;
 // Task ends may lie this far past the last sample (the planner rounds the sample count).
 constexpr double kSpanEndSlack = 1e-6;
+// Allowance of the limit checks on the samples for the CSV's decimal rounding (12 digits).
+constexpr double kCsvRoundingSlack = 1e-9;
 
 double rotationAngle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return Eigen::AngleAxisd(a.inverse() * b).angle();
@@ -53,6 +55,9 @@ void zeroMomentumInverseDynamics(const RobotModel& model, Workspace& ws, const E
   const Vector6d dnu0 = -ws.Hb_ldlt.solve(ws.Hbm * ddq + bias_base);
   tau = rnea(model, ws, q, nu0, dq, dnu0, ddq).tail(q.size());
 }
+
+// " (name)", or nothing for an empty name.
+std::string joinedName(const std::string& name) { return name.empty() ? "" : " (" + name + ")"; }
 
 std::string numberText(double v) {
   std::ostringstream os;
@@ -142,6 +147,23 @@ void Simulator::step(const TrajectorySample& a, const TrajectorySample& b, doubl
 }
 
 void Simulator::measureSample(const TrajectorySample& s) {
+  const auto& wheels = mission_.robot.reaction_wheels;
+  for (int j = 0; j < model_.numJoints(); ++j) {
+    const Body& b = model_.jointBody(j);
+    const double excess = std::max({0.0, b.lower - s.q(j), s.q(j) - b.upper});  // infinite limits: 0
+    if (excess > r_.joint_position_excess_max) {
+      r_.joint_position_excess_max = excess;
+      r_.joint_position_excess_joint = model_.jointName(j);
+    }
+    if (b.velocity_limit <= 0.0) continue;  // no velocity limit given
+    const bool wheel = std::find(wheels.begin(), wheels.end(), model_.jointName(j)) != wheels.end();
+    const double fraction =
+        std::abs(s.dq(j)) / (b.velocity_limit * (wheel ? 1.0 : mission_.limits.joint_velocity_scale));
+    if (fraction > r_.joint_velocity_fraction_max) {
+      r_.joint_velocity_fraction_max = fraction;
+      r_.joint_velocity_fraction_joint = model_.jointName(j);
+    }
+  }
   const Eigen::VectorXd dev = (x_.q - s.q).cwiseAbs();
   Eigen::Index worst = 0;
   if (dev.size() > 0 && dev.maxCoeff(&worst) > r_.tracking_error_max) {
@@ -198,6 +220,11 @@ void Simulator::addChecks() {
     add("clearance min", "robot.padding_m", r_.clearance_m_min, mission_.robot.padding_m, false);
     if (e.clearance_m_min) add("clearance min", "expect.clearance_m_min", r_.clearance_m_min, *e.clearance_m_min, false);
   }
+  // The CSV's 12 significant digits round a sample at a limit by up to ~1e-12 of it.
+  add("joint position beyond the URDF limits" + joinedName(r_.joint_position_excess_joint), "<limit lower/upper>",
+      r_.joint_position_excess_max, kCsvRoundingSlack, true);
+  add("joint speed fraction max" + joinedName(r_.joint_velocity_fraction_joint),
+      "<limit velocity> x limits.joint_velocity_scale", r_.joint_velocity_fraction_max, 1.0 + kCsvRoundingSlack, true);
   double position_max = 0.0, orientation_max = 0.0;
   for (const SimulatedTask& st : r_.tasks) {
     const Mission::Tolerance& tol =
@@ -352,6 +379,10 @@ nlohmann::json simulationReportJson(const SimulationReport& r) {
   j["servo_bandwidth_rad_s"] = r.servo_bandwidth_rad_s;
   j["servo_torque_max"] = r.servo_torque_max;
   j["servo_torque_relative"] = r.servo_torque_relative;
+  j["joint_position_excess_max"] = r.joint_position_excess_max;
+  j["joint_position_excess_joint"] = r.joint_position_excess_joint;
+  j["joint_velocity_fraction_max"] = r.joint_velocity_fraction_max;
+  j["joint_velocity_fraction_joint"] = r.joint_velocity_fraction_joint;
   j["torque_fraction_max"] = r.torque_fraction_max;
   j["torque_fraction_joint"] = r.torque_fraction_joint;
   if (std::isfinite(r.clearance_m_min)) {

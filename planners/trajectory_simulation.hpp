@@ -111,6 +111,13 @@ struct SimulationReport {
   // Peak |tau_j| / effort limit over the integrator steps (joints with an effort limit).
   double torque_fraction_max = 0.0;
   std::string torque_fraction_joint;
+  // The trajectory's own samples against the URDF limits: the largest distance of a q outside
+  // [lower, upper] (0 when every sample is inside; rad or m), and the largest |dq| / velocity
+  // limit (x limits.joint_velocity_scale for arm joints; wheels at their own limit).
+  double joint_position_excess_max = 0.0;
+  std::string joint_position_excess_joint;
+  double joint_velocity_fraction_max = 0.0;
+  std::string joint_velocity_fraction_joint;
   // Minimum clearance over the samples (simulated base pose), m; +infinity without pairs.
   double clearance_m_min = std::numeric_limits<double>::infinity();
   double clearance_time_s = 0.0;

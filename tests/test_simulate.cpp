@@ -250,6 +250,39 @@ TEST(SimulateNonReactionless, SingleJointSwingRotatesTheBaseByTheClosedFormAngle
       << text;
 }
 
+TEST(SimulateLimits, SamplesBeyondTheUrdfLimitsFailTheirChecks) {
+  // A user trajectory that swings arm_j1 to 2.3 rad (URDF upper limit 2.094395102 rad) in 4 s: its
+  // peak rate, 1.875 Q / T = 1.078 rad/s at t = T / 2 (a sample), is 2.16 times the 0.5 rad/s limit.
+  const TempDir dir("beyond_limits");
+  constexpr double Q = 2.3, T = 4.0, dt = 0.01;
+  // The mission's goal must lie within the limits (the parser says so): 2.0 rad.
+  const std::string mission_path = dir.file("mission.json", planar3SwingMission(2.0));
+  const Mission mission = parseMissionFile(mission_path);
+  const MissionScene scene = loadMissionScene(mission);
+  const RobotModel& model = *scene.model;
+  std::vector<double> t;
+  std::vector<Eigen::VectorXd> q, dq;
+  for (int k = 0; k <= static_cast<int>(std::lround(T / dt)); ++k) {
+    t.push_back(k * dt);
+    double rate = 0.0;
+    q.push_back(Eigen::Vector3d(Q * quintic(t.back(), T, rate), 0.0, 0.0));
+    dq.push_back(Eigen::Vector3d(Q * rate, 0.0, 0.0));
+  }
+  const std::string csv = dir.file("swing.csv", userCsv(model.jointNames(), t, q, dq));
+  const SimulationReport r =
+      simulateTrajectory(mission, model, *scene.world, readTrajectoryCsv(csv, model.jointNames()), csv);
+  EXPECT_NEAR(r.joint_position_excess_max, Q - model.jointBody(0).upper, 1e-12);
+  EXPECT_EQ(r.joint_position_excess_joint, "arm_j1");
+  EXPECT_NEAR(r.joint_velocity_fraction_max, 1.875 * Q / T / model.jointBody(0).velocity_limit, 1e-12);
+  EXPECT_EQ(r.joint_velocity_fraction_joint, "arm_j1");
+  int failed_limits = 0;
+  for (const LimitCheck& c : r.checks)
+    if (!c.passed && c.what.find("(arm_j1)") != std::string::npos) ++failed_limits;
+  EXPECT_EQ(failed_limits, 2);
+  EXPECT_EQ(runCli("simulate " + mission_path + " " + csv, dir.path() / "out", dir.path() / "err"), 1);
+  EXPECT_NE(readText(dir.path() / "out").find("joint speed fraction max (arm_j1)"), std::string::npos);
+}
+
 // ---- (c), (e): a 3-D joint loop: momentum, and dynamics against kinematics --------------------
 
 // servicer7's arm_j1 and arm_j2 trace a closed loop of radius 0.3 rad in 6 s (joint rates up to

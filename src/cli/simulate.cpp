@@ -52,8 +52,15 @@ void printReport(const Mission& mission, const std::string& csv, const Simulatio
               r.p_IB_final.z());
   std::printf("tracking     max |q_sim - q_csv| %.3g (%s), max |dq_sim - dq_csv| %.3g\n", r.tracking_error_max,
               r.tracking_error_joint.empty() ? "-" : r.tracking_error_joint.c_str(), r.tracking_rate_error_max);
+  std::printf("limits       samples: q outside the URDF range by %.3g (%s), speed peak %.3g of the limit (%s)\n",
+              r.joint_position_excess_max,
+              r.joint_position_excess_joint.empty() ? "-" : r.joint_position_excess_joint.c_str(),
+              r.joint_velocity_fraction_max,
+              r.joint_velocity_fraction_joint.empty() ? "-" : r.joint_velocity_fraction_joint.c_str());
   if (!r.torque_fraction_joint.empty())
-    std::printf("torque       peak %.3g of the effort limit (%s)\n", r.torque_fraction_max, r.torque_fraction_joint.c_str());
+    std::printf("torque       peak %.3g of the effort limit (%s) along the cubic interpolant; not a check: the\n"
+                "             cubic overshoots where an acceleration switch falls between two samples\n",
+                r.torque_fraction_max, r.torque_fraction_joint.c_str());
   if (std::isfinite(r.clearance_m_min))
     std::printf("clearance    min %.4f m at t = %.3f s (%s - %s)\n", r.clearance_m_min, r.clearance_time_s,
                 r.clearance_pair.link.c_str(), r.clearance_pair.other.c_str());
@@ -112,8 +119,8 @@ void setupSimulate(CLI::App& app, int& exit_code) {
       "wheels included) under them from the mission's start state, with a joint servo (--servo)\n"
       "that corrects only the integration error, and reports the base attitude error, the momentum\n"
       "residual, the CSV's base-pose prediction error, joint tracking, task errors at the task ends\n"
-      "(from trajectory.json beside the CSV, else the last task at the final sample) and the\n"
-      "clearance. The CSV needs t, q.<joint> and dq.<joint> for every moving joint, in any order;\n"
+      "(from trajectory.json beside the CSV, else the last task at the final sample), the\n"
+      "clearance, and the samples against the URDF position and velocity limits. The CSV needs t, q.<joint> and dq.<joint> for every moving joint, in any order;\n"
       "base.x .. base.qz are optional.\n"
       "Exit: 0 within the mission's limits; 1 outside (the failed limits are named); 2 invalid input.");
   sub->add_option("mission", opt->mission, "mission file (JSON, format 1)")->required();
