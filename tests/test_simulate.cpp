@@ -202,13 +202,9 @@ std::string planar3SwingMission(double goal) {
   return m.dump(1);
 }
 
-TEST(SimulateNonReactionless, SingleJointSwingRotatesTheBaseByTheClosedFormAngle) {
-  const TempDir dir("swing");
-  constexpr double Q = 0.6, T = 4.0, dt = 0.01;
-  const std::string mission_path = dir.file("mission.json", planar3SwingMission(Q));
-  const Mission mission = parseMissionFile(mission_path);
-  const MissionScene scene = loadMissionScene(mission);
-  const RobotModel& model = *scene.model;
+// A user CSV: planar3's arm_j1 from 0 to Q along the quintic in T s, sampled every dt, the other
+// joints at rest.
+std::string planar3SwingCsv(const RobotModel& model, double Q, double T, double dt) {
   std::vector<double> t;
   std::vector<Eigen::VectorXd> q, dq;
   for (int k = 0; k <= static_cast<int>(std::lround(T / dt)); ++k) {
@@ -217,7 +213,17 @@ TEST(SimulateNonReactionless, SingleJointSwingRotatesTheBaseByTheClosedFormAngle
     q.push_back(Eigen::Vector3d(Q * quintic(t.back(), T, rate), 0.0, 0.0));
     dq.push_back(Eigen::Vector3d(Q * rate, 0.0, 0.0));
   }
-  const std::string csv = dir.file("swing.csv", userCsv(model.jointNames(), t, q, dq));
+  return userCsv(model.jointNames(), t, q, dq);
+}
+
+TEST(SimulateNonReactionless, SingleJointSwingRotatesTheBaseByTheClosedFormAngle) {
+  const TempDir dir("swing");
+  constexpr double Q = 0.6, T = 4.0, dt = 0.01;
+  const std::string mission_path = dir.file("mission.json", planar3SwingMission(Q));
+  const Mission mission = parseMissionFile(mission_path);
+  const MissionScene scene = loadMissionScene(mission);
+  const RobotModel& model = *scene.model;
+  const std::string csv = dir.file("swing.csv", planar3SwingCsv(model, Q, T, dt));
   const TrajectoryFile file = readTrajectoryCsv(csv, model.jointNames());
   EXPECT_FALSE(file.has_base_pose);
   const SimulationReport r = simulateTrajectory(mission, model, *scene.world, file, csv);
@@ -260,15 +266,7 @@ TEST(SimulateLimits, SamplesBeyondTheUrdfLimitsFailTheirChecks) {
   const Mission mission = parseMissionFile(mission_path);
   const MissionScene scene = loadMissionScene(mission);
   const RobotModel& model = *scene.model;
-  std::vector<double> t;
-  std::vector<Eigen::VectorXd> q, dq;
-  for (int k = 0; k <= static_cast<int>(std::lround(T / dt)); ++k) {
-    t.push_back(k * dt);
-    double rate = 0.0;
-    q.push_back(Eigen::Vector3d(Q * quintic(t.back(), T, rate), 0.0, 0.0));
-    dq.push_back(Eigen::Vector3d(Q * rate, 0.0, 0.0));
-  }
-  const std::string csv = dir.file("swing.csv", userCsv(model.jointNames(), t, q, dq));
+  const std::string csv = dir.file("swing.csv", planar3SwingCsv(model, Q, T, dt));
   const SimulationReport r =
       simulateTrajectory(mission, model, *scene.world, readTrajectoryCsv(csv, model.jointNames()), csv);
   EXPECT_NEAR(r.joint_position_excess_max, Q - model.jointBody(0).upper, 1e-12);
