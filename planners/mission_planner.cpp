@@ -26,10 +26,21 @@ constexpr int kBaselineSteps = 400;
 constexpr double kDefaultVelocityLimit = 1.0;
 // Search bound of wheel angles, rad: wheels turn freely, this only keeps OMPL's box finite.
 constexpr double kWheelAngleBound = 1e9;
+// Longest RK4 step of the attitude measured over the written samples, s (output.dt = 0.01 s
+// gives one step per interval; the measure then agrees with `simulate` to ~1e-10 rad).
+constexpr double kMeasureStep = 0.01;
+
+// A number in messages, three significant digits.
+std::string shortNumber(double v) {
+  std::ostringstream os;
+  os.precision(3);
+  os << v;
+  return os.str();
+}
 
 std::string configurationText(const RobotModel& model, const Eigen::VectorXd& q) {
   std::ostringstream os;
-  os.precision(17);
+  os.precision(10);
   for (int j = 0; j < model.numJoints(); ++j) os << (j ? "," : "") << model.jointName(j) << "=" << q(j);
   return os.str();
 }
@@ -407,10 +418,14 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
   }
 
   // The plan's own attitude integration over the written samples (C1 Hermite in time between
-  // samples), then the base position from the fixed CoM, and the clearance of every sample.
+  // samples, RK4 steps of at most kMeasureStep, the error taken after every step, so a coarse
+  // output.dt shows what happens between samples), then the base position from the fixed CoM,
+  // and the clearance of every sample.
+  const int substeps = std::max(1, static_cast<int>(std::ceil(dt / kMeasureStep - 1e-9)));
   Eigen::Quaterniond att = held;
   plan.clearance_m_min = INFINITY;
   std::vector<double> sample_clearance(plan.trajectory.samples.size());
+  std::vector<double> interval_attitude_error(plan.trajectory.samples.size(), 0.0);  // over (t_i-1, t_i]
   for (std::size_t i = 0; i < plan.trajectory.samples.size(); ++i) {
     TrajectorySample& s = plan.trajectory.samples[i];
     if (i > 0) {
@@ -419,9 +434,13 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
       interval.ds = dt;
       interval.q = {p.q, s.q};
       interval.tangent = {p.dq, s.dq};
-      att = integrateBaseAttitude(
-          model, ws, [&](double x, Eigen::VectorXd& qs, Eigen::VectorXd& dqs) { qs = interval.at(x), dqs = interval.slope(x); },
-          0.0, dt, 1, att);
+      const double h = dt / substeps;
+      for (int k = 0; k < substeps; ++k) {
+        att = integrateBaseAttitude(
+            model, ws, [&](double x, Eigen::VectorXd& qs, Eigen::VectorXd& dqs) { qs = interval.at(x), dqs = interval.slope(x); },
+            k * h, (k + 1) * h, 1, att);
+        interval_attitude_error[i] = std::max(interval_attitude_error[i], rotationAngle(held, att));
+      }
     }
     s.q_IB = att;
     forwardKinematics(model, ws, s.q);
@@ -433,7 +452,7 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
     ClearanceResult cr;
     sample_clearance[i] = clearance(*scene.world, cws, X_IB, s.q, ClearanceRequest{}, cr);
     plan.clearance_m_min = std::min(plan.clearance_m_min, sample_clearance[i]);
-    plan.attitude_error_rad_max = std::max(plan.attitude_error_rad_max, rotationAngle(held, att));
+    plan.attitude_error_rad_max = std::max(plan.attitude_error_rad_max, interval_attitude_error[i]);
   }
 
   for (TaskReport& r : plan.tasks) {
@@ -443,9 +462,19 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
       const double ts = plan.trajectory.samples[i].t;
       if (ts >= r.start_s - 1e-12 && ts <= r.end_s + dt) {
         r.clearance_m = std::min(r.clearance_m, sample_clearance[i]);
-        r.attitude_error_rad = std::max(r.attitude_error_rad,
-                                        rotationAngle(held, plan.trajectory.samples[i].q_IB));
+        r.attitude_error_rad = std::max(r.attitude_error_rad, interval_attitude_error[i]);
       }
+    }
+    // The written samples are the product: where their interpolation leaves the null space by
+    // more than the tolerance (a coarse output.dt), the task is not solved.
+    const double tolerance = mission.reaction.attitude_tolerance_rad;
+    if (r.solved && r.attitude_error_rad > tolerance) {
+      r.solved = false;
+      plan.solved = false;
+      r.reason = "the written samples' attitude error " + shortNumber(r.attitude_error_rad) +
+                 " rad exceeds reaction.attitude_tolerance_rad " + shortNumber(tolerance) +
+                 ": the cubic interpolation between samples " + shortNumber(dt) +
+                 " s apart departs from the reactionless path; use a smaller output.dt";
     }
     plan.task_position_error_m_max = std::max(plan.task_position_error_m_max, r.goal_errors.position_m);
     plan.task_orientation_error_rad_max = std::max(plan.task_orientation_error_rad_max, r.goal_errors.orientation_rad);

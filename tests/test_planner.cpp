@@ -352,6 +352,19 @@ TEST(PlanCli, BlockedGoalFailsWithAReasonAndExitOne) {
   EXPECT_FALSE(std::filesystem::exists(out + "/trajectory.csv"));  // no trajectory for an unsolved mission
 }
 
+TEST(PlanCli, SamplesTooCoarseToHoldTheAttitudeAreNotASolution) {
+  // output.dt = 2 s: the cubic interpolation between samples leaves the null space by far more
+  // than the 1e-6 rad tolerance (1e-5 .. 1e-4 rad), although the planned path holds it.
+  const std::string path = writeMission("servicer7-reach-handle", [](nlohmann::json& m) { m["output"]["dt"] = 2.0; });
+  const std::string out = tempDir("coarse_dt");
+  EXPECT_EQ(runCli("plan " + path + " -o " + out + " --quiet --time-limit 600"), 1);
+  const nlohmann::json report = nlohmann::json::parse(slurp(out + "/report.json"));
+  EXPECT_FALSE(report["solved"].get<bool>());
+  EXPECT_GT(report["attitude_error_rad_max"].get<double>(), 1e-6);
+  EXPECT_NE(report["tasks"][0]["reason"].get<std::string>().find("use a smaller output.dt"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(out + "/trajectory.csv"));
+}
+
 TEST(PlanCli, InterruptStopsTheSearchWritesTheReportAndExits130) {
   // A blocked goal with a large budget keeps the search running until SIGINT arrives.
   const std::string path = writeMission("servicer7-reach-handle", [](nlohmann::json& m) {
