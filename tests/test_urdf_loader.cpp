@@ -505,6 +505,21 @@ TEST(UrdfLoader, SelfParentedJointIsRefusedNotRecursedInto) {
   }
 }
 
+TEST(UrdfLoader, ZeroVelocityLimitAndMimicWarn) {
+  // The extra elements come before joint()'s own <limit>; urdfdom reads the first one.
+  const std::string zero_velocity = "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"5\" velocity=\"0\"/>";
+  const std::string mimic = "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"5\" velocity=\"1\"/>"
+                            "<mimic joint=\"j1\" multiplier=\"2\"/>";
+  const RobotModel m = loadUrdfString(robot(link("base") + link("l1") + link("l2") +
+                                            joint("j1", "revolute", "base", "l1", "0 0 0", "0 0 0", zero_velocity) +
+                                            joint("j2", "revolute", "l1", "l2", "0 0 0", "0 0 0", mimic)),
+                                      "t.urdf");
+  ASSERT_EQ(m.warnings().size(), 2u);
+  EXPECT_EQ(m.warnings()[0].rfind("t.urdf: joint \"j1\": <limit velocity> is 0", 0), 0u) << m.warnings()[0];
+  EXPECT_EQ(m.warnings()[1].rfind("t.urdf: joint \"j2\": <mimic> is ignored", 0), 0u) << m.warnings()[1];
+  EXPECT_EQ(m.jointBody(1).velocity_limit, 1.0);  // the mimic joint keeps its own limits
+}
+
 TEST(UrdfLoader, ClosedChainDetachedFromTheRootIsRefused) {
   // Links a and b are each other's parent: urdfdom finds the single root "base" and accepts the
   // file, but the walk from the root never reaches them.

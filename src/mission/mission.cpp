@@ -714,7 +714,18 @@ void validateMissionAgainstRobot(const Mission& m, const RobotModel& model) {
           r.fail(child(child(pg, "joints"), entry.first),
                  quote(entry.first) + " is a reaction wheel; a goal names arm joints only");
     } else {
-      link(std::get<Mission::LinkGoal>(m.tasks[i].goal).link, child(pg, "link"));
+      const std::string& name = std::get<Mission::LinkGoal>(m.tasks[i].goal).link;
+      const std::string p = child(pg, "link");
+      link(name, p);
+      // The goal link must move with an arm joint: not with the base alone, not with a wheel.
+      const int body = model.frames()[*model.findFrame(name)].body;
+      if (body == 0)
+        r.fail(p, quote(name) + " is the base link or fixed to it: it moves only with the base, whose attitude "
+                  "the planner holds; name a link of an arm");
+      for (int b = body; b != 0; b = model.body(b).parent)
+        if (isWheel(model.jointName(b - 1)))
+          r.fail(p, quote(name) + " turns with reaction wheel " + quote(model.jointName(b - 1)) +
+                        "; name a link of an arm");
     }
   }
   if (m.reaction.compensators) {

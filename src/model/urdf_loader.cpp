@@ -232,6 +232,14 @@ class Builder {
         b.upper = lim.upper;
       }
     }
+    // A continuous joint may leave out <limit>; a <limit> with velocity 0 is a forgotten number.
+    if (joint.limits && b.velocity_limit <= 0.0)
+      warnings_.push_back(source_ + ": " + place + ": <limit velocity> is 0 or missing; rnsplan "
+                          "moves it at up to 1 " + std::string(b.joint_type == JointType::Prismatic ? "m/s" : "rad/s") +
+                          "; give the real limit");
+    if (joint.mimic)
+      warnings_.push_back(source_ + ": " + place + ": <mimic> is ignored; rnsplan plans \"" + joint.name +
+                          "\" as an independent joint");
     bodies_[parent].children.push_back(static_cast<int>(bodies_.size()));
     bodies_.push_back(std::move(b));
     masses_.emplace_back();
