@@ -26,6 +26,10 @@ constexpr int kBaselineSteps = 400;
 constexpr double kDefaultVelocityLimit = 1.0;
 // Search bound of wheel angles, rad: wheels turn freely, this only keeps OMPL's box finite.
 constexpr double kWheelAngleBound = 1e9;
+// Share of a wheel's effort limit that the timing spends on I_w * q_ddot; the rest covers the
+// rotor's coupling with the base's motion and the sampled rates' finite differences, so any
+// reader of the samples finds the torque within the limit.
+constexpr double kWheelEffortShare = 0.98;
 // Longest RK4 step of the attitude measured over the written samples, s (output.dt = 0.01 s
 // gives one step per interval; the measure then agrees with `simulate` to ~1e-10 rad).
 constexpr double kMeasureStep = 0.01;
@@ -270,8 +274,8 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
   plan.trajectory.dt = mission.output.dt;
 
   // Arm joints: URDF velocity x joint_velocity_scale and the mission's acceleration; wheels:
-  // their own speed limit and the acceleration their torque limit allows (tau = I ddq with the
-  // base still).
+  // their own speed limit and the acceleration kWheelEffortShare of their torque limit allows
+  // (tau = I ddq with the base still).
   TimingLimits limits;
   limits.velocity.resize(n);
   limits.acceleration.resize(n);
@@ -280,7 +284,7 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
     const double v = b.velocity_limit > 0.0 ? b.velocity_limit : kDefaultVelocityLimit;
     const bool wheel = std::find(scene.wheels.begin(), scene.wheels.end(), j) != scene.wheels.end();
     limits.velocity(j) = wheel ? v : v * mission.limits.joint_velocity_scale;
-    limits.acceleration(j) = wheel && b.effort_limit > 0.0 ? b.effort_limit / rotorInertia(model, j)
+    limits.acceleration(j) = wheel && b.effort_limit > 0.0 ? kWheelEffortShare * b.effort_limit / rotorInertia(model, j)
                                                            : mission.limits.joint_acceleration_rad_s2;
   }
 

@@ -78,6 +78,7 @@ class Simulator {
  private:
   void step(const TrajectorySample& a, const TrajectorySample& b, double t, double h);
   void measureSample(const TrajectorySample& s);
+  void measureWheelTorque(const TrajectorySample& a, const TrajectorySample& b);
   void evaluateTask(std::size_t task, double t);
   void addChecks();
 
@@ -146,6 +147,21 @@ void Simulator::step(const TrajectorySample& a, const TrajectorySample& b, doubl
   angular_scale_ = std::max(angular_scale_, angular);
 }
 
+void Simulator::measureWheelTorque(const TrajectorySample& a, const TrajectorySample& b) {
+  if (mission_.robot.reaction_wheels.empty()) return;
+  hermite(a, b, 0.5 * (a.t + b.t), q_ref_, dq_ref_, ddq_ref_);
+  ddq_ref_ = (b.dq - a.dq) / (b.t - a.t);
+  zeroMomentumInverseDynamics(model_, ws_, q_ref_, dq_ref_, ddq_ref_, zero_, tau_);
+  for (const std::string& name : mission_.robot.reaction_wheels) {
+    const int j = *model_.findJoint(name);
+    const double effort = model_.jointBody(j).effort_limit;
+    if (effort > 0.0 && std::abs(tau_(j)) / effort > r_.wheel_torque_fraction_max) {
+      r_.wheel_torque_fraction_max = std::abs(tau_(j)) / effort;
+      r_.wheel_torque_fraction_wheel = name;
+    }
+  }
+}
+
 void Simulator::measureSample(const TrajectorySample& s) {
   const auto& wheels = mission_.robot.reaction_wheels;
   for (int j = 0; j < model_.numJoints(); ++j) {
@@ -162,6 +178,10 @@ void Simulator::measureSample(const TrajectorySample& s) {
     if (fraction > r_.joint_velocity_fraction_max) {
       r_.joint_velocity_fraction_max = fraction;
       r_.joint_velocity_fraction_joint = model_.jointName(j);
+    }
+    if (wheel && fraction > r_.wheel_speed_fraction_max) {
+      r_.wheel_speed_fraction_max = fraction;
+      r_.wheel_speed_fraction_wheel = model_.jointName(j);
     }
   }
   const Eigen::VectorXd dev = (x_.q - s.q).cwiseAbs();
@@ -225,6 +245,15 @@ void Simulator::addChecks() {
       r_.joint_position_excess_max, kCsvRoundingSlack, true);
   add("joint speed fraction max" + joinedName(r_.joint_velocity_fraction_joint),
       "<limit velocity> x limits.joint_velocity_scale", r_.joint_velocity_fraction_max, 1.0 + kCsvRoundingSlack, true);
+  if (!mission_.robot.reaction_wheels.empty()) {
+    const std::string speed = "wheel speed fraction max" + joinedName(r_.wheel_speed_fraction_wheel);
+    const std::string torque = "wheel torque fraction max" + joinedName(r_.wheel_torque_fraction_wheel);
+    add(torque, "<limit effort>", r_.wheel_torque_fraction_max, 1.0 + kCsvRoundingSlack, true);
+    if (e.wheel_speed_fraction_max)
+      add(speed, "expect.wheel_speed_fraction_max", r_.wheel_speed_fraction_max, *e.wheel_speed_fraction_max, true);
+    if (e.wheel_torque_fraction_max)
+      add(torque, "expect.wheel_torque_fraction_max", r_.wheel_torque_fraction_max, *e.wheel_torque_fraction_max, true);
+  }
   double position_max = 0.0, orientation_max = 0.0;
   for (const SimulatedTask& st : r_.tasks) {
     const Mission::Tolerance& tol =
@@ -268,6 +297,7 @@ SimulationReport Simulator::run(const FreeFloatingState& start) {
   for (std::size_t k = 0; k + 1 < S.size(); ++k) {
     const TrajectorySample &a = S[k], &b = S[k + 1];
     const double interval = b.t - a.t;
+    measureWheelTorque(a, b);
     const double max_step = options_.step_s > 0.0 ? options_.step_s
                                                    : std::min(kDefaultMaxStep, interval / kMinStepsPerInterval);
     double t = a.t;
@@ -383,6 +413,10 @@ nlohmann::json simulationReportJson(const SimulationReport& r) {
   j["joint_position_excess_joint"] = r.joint_position_excess_joint;
   j["joint_velocity_fraction_max"] = r.joint_velocity_fraction_max;
   j["joint_velocity_fraction_joint"] = r.joint_velocity_fraction_joint;
+  j["wheel_speed_fraction_max"] = r.wheel_speed_fraction_max;
+  j["wheel_speed_fraction_wheel"] = r.wheel_speed_fraction_wheel;
+  j["wheel_torque_fraction_max"] = r.wheel_torque_fraction_max;
+  j["wheel_torque_fraction_wheel"] = r.wheel_torque_fraction_wheel;
   j["torque_fraction_max"] = r.torque_fraction_max;
   j["torque_fraction_joint"] = r.torque_fraction_joint;
   if (std::isfinite(r.clearance_m_min)) {

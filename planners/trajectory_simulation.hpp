@@ -118,6 +118,12 @@ struct SimulationReport {
   std::string joint_position_excess_joint;
   double joint_velocity_fraction_max = 0.0;
   std::string joint_velocity_fraction_joint;
+  // The mission's wheels: peak |speed| / velocity limit over the samples, and peak |torque| /
+  // effort limit with each interval's torque from the inverse dynamics at its midpoint under the
+  // samples' mean acceleration (dq_b - dq_a) / (t_b - t_a), the acceleration the samples vouch
+  // for (the cubic interpolant's own peaks are in torque_fraction_max).
+  double wheel_speed_fraction_max = 0.0, wheel_torque_fraction_max = 0.0;
+  std::string wheel_speed_fraction_wheel, wheel_torque_fraction_wheel;
   // Minimum clearance over the samples (simulated base pose), m; +infinity without pairs.
   double clearance_m_min = std::numeric_limits<double>::infinity();
   double clearance_time_s = 0.0;

@@ -137,6 +137,27 @@ TEST_P(PlannedTrajectory, SimulatesReactionlessWithinTheMissionsLimits) {
   ASSERT_EQ(r["tasks"].size(), m.tasks.size());
   EXPECT_GE(r["clearance_m_min"].get<double>(), m.robot.padding_m);
 
+  if (m.reaction.wheels != WheelMode::Off) {
+    // Wheel torque two ways: the plan's I_w x central differences of the sampled rates, and the
+    // simulation's inverse dynamics under each interval's mean acceleration (base coupling
+    // included): within 2 % of each other and within the effort limits.
+    const json report = json::parse(readText(dir.path() / "report.json"));
+    const double planned = report["wheel_torque_fraction_max"].get<double>();
+    const double simulated = r["wheel_torque_fraction_max"].get<double>();
+    EXPECT_GT(planned, 0.1);  // the wheels work in this mission
+    EXPECT_NEAR(simulated, planned, 0.02);
+    EXPECT_LE(simulated, 1.0);
+    // A tighter expectation than the trajectory meets fails, named.
+    json tight = json::parse(readText(mission));
+    tight["robot"]["urdf"] = (fs::path(mission).parent_path() / tight["robot"]["urdf"].get<std::string>()).string();
+    tight["expect"]["wheel_torque_fraction_max"] = 0.5 * simulated;
+    std::ofstream(dir.path() / "tight.json") << tight.dump();
+    EXPECT_EQ(runCli("simulate " + (dir.path() / "tight.json").string() + " " + (dir.path() / "trajectory.csv").string(),
+                     dir.path() / "tight.out", dir.path() / "tight.err"),
+              1);
+    EXPECT_NE(readText(dir.path() / "tight.out").find("wheel torque fraction max"), std::string::npos);
+  }
+
   EXPECT_EQ(runCli(args + " --servo 0", dir.path() / "open.json", dir.path() / "open.err"), 0)
       << readText(dir.path() / "open.json");
   const json open = json::parse(readText(dir.path() / "open.json"));
@@ -147,7 +168,7 @@ TEST_P(PlannedTrajectory, SimulatesReactionlessWithinTheMissionsLimits) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedMissions, PlannedTrajectory,
-                         ::testing::Values("planar3-reach", "servicer7-reach-handle"));
+                         ::testing::Values("planar3-reach", "servicer7-reach-handle", "servicer7-wheels-only"));
 
 // ---- (b): a motion outside the reaction null space --------------------------------------------
 

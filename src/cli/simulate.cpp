@@ -57,6 +57,10 @@ void printReport(const Mission& mission, const std::string& csv, const Simulatio
               r.joint_position_excess_joint.empty() ? "-" : r.joint_position_excess_joint.c_str(),
               r.joint_velocity_fraction_max,
               r.joint_velocity_fraction_joint.empty() ? "-" : r.joint_velocity_fraction_joint.c_str());
+  if (!mission.robot.reaction_wheels.empty())
+    std::printf("wheels       speed peak %.3g of the limit (%s), torque peak %.3g of the effort limit (%s)\n",
+                r.wheel_speed_fraction_max, r.wheel_speed_fraction_wheel.empty() ? "-" : r.wheel_speed_fraction_wheel.c_str(),
+                r.wheel_torque_fraction_max, r.wheel_torque_fraction_wheel.empty() ? "-" : r.wheel_torque_fraction_wheel.c_str());
   if (!r.torque_fraction_joint.empty())
     std::printf("torque       peak %.3g of the effort limit (%s) along the cubic interpolant; not a check: the\n"
                 "             cubic overshoots where an acceleration switch falls between two samples\n",
