@@ -379,6 +379,9 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
     if (!report.solved) {
       for (std::size_t i = 0; i < reasons.size(); ++i)
         report.reason += (i ? "; with wheels: " : "") + reasons[i];
+      if (mission.reaction.wheels == WheelMode::Off && !scene.wheels.empty() && !plan.interrupted &&
+          report.reason.find("reaction.wheels") == std::string::npos)
+        report.reason += "; the robot's reaction wheels are off: reaction.wheels \"assist\" lets them help";
       plan.solved = false;
       plan.tasks.push_back(report);
       continue;

@@ -700,6 +700,19 @@ TEST(CollisionMeshes, StlReadersAgreeAndMeshDistanceIsExact) {
     }
     return std::string("no error");
   };
+  // A robot link's mesh: the message names the link and the URDF too.
+  const RobotModel with_mesh = loadUrdfString(
+      "<robot name=\"m\"><link name=\"base\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"1\" "
+      "ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial><collision><geometry><mesh filename=\"missing.stl\"/></geometry>"
+      "</collision></link></robot>",
+      "m.urdf", {}, dir.string());
+  try {
+    CollisionWorld world(with_mesh, {});
+    ADD_FAILURE() << "a missing link mesh was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "missing.stl").string() + ": mesh of link \"base\" (m.urdf): cannot read the "
+                                                                      "mesh file (check the path)");
+  }
   std::ofstream(dir / "part.dae") << "<COLLADA/>";
   EXPECT_NE(message((dir / "part.dae").string()).find("unsupported mesh format \".dae\""), std::string::npos);
   EXPECT_NE(message("package://robot/meshes/a.stl").find("cannot resolve"), std::string::npos);

@@ -348,7 +348,10 @@ TEST(PlanCli, BlockedGoalFailsWithAReasonAndExitOne) {
   EXPECT_EQ(runCli("plan " + path + " -o " + out + " --quiet"), 1);
   const nlohmann::json report = nlohmann::json::parse(slurp(out + "/report.json"));
   EXPECT_FALSE(report["solved"].get<bool>());
-  EXPECT_NE(report["tasks"][0]["reason"].get<std::string>().find("no path found"), std::string::npos);
+  const std::string reason = report["tasks"][0]["reason"].get<std::string>();
+  EXPECT_NE(reason.find("no path found"), std::string::npos) << reason;
+  // servicer7 has wheels, off in this mission: the reason says how to let them help.
+  EXPECT_NE(reason.find("reaction.wheels \"assist\""), std::string::npos) << reason;
   EXPECT_FALSE(std::filesystem::exists(out + "/trajectory.csv"));  // no trajectory for an unsolved mission
 }
 

@@ -65,7 +65,14 @@ class MeshCache {
     if (ext != ".stl")
       throw InputError(path, "", "mesh of " + used_by + ": unsupported mesh format \"" + ext +
                                  "\" (rnsplan reads STL meshes only; convert it to .stl)");
-    const TriangleMesh mesh = readStl(path);
+    TriangleMesh mesh;
+    try {
+      mesh = readStl(path);
+    } catch (const InputError& e) {  // "path: what" -> "path: mesh of <user>: what"
+      std::string what = e.what();
+      if (what.rfind(path + ": ", 0) == 0) what.erase(0, path.size() + 2);
+      throw InputError(path, "mesh of " + used_by, what);
+    }
     std::vector<fcl::Vector3d> vertices;
     std::vector<fcl::Triangle> triangles;
     vertices.reserve(mesh.vertices.size());
@@ -214,7 +221,7 @@ CollisionWorld::CollisionWorld(const RobotModel& model, std::vector<Obstacle> ob
   for (int b = 0; b < model.numBodies(); ++b)
     for (const CollisionShape& s : model.body(b).shapes) {
       const BuiltShape built = buildShape(ShapeParams{s.kind, s.box_size, s.radius, s.length, s.mesh_path, s.mesh_scale},
-                                          meshes, "link \"" + s.link + "\"");
+                                          meshes, "link \"" + s.link + "\" (" + model.source() + ")");
       robot_.push_back(RobotGeometry{b, s.link, s.X_BG});
       robot_objects_.emplace_back(built.geometry, built.bound);
     }
