@@ -404,5 +404,15 @@ TEST(PlanCli, UnreachableGoalIsInvalidInput) {
   EXPECT_EQ(runCli("check " + path), 2);
 }
 
+TEST(CheckCli, WarnsAboutGoalsTheJointsCannotSpan) {
+  // planar3's joints all turn about the base z axis: its tool moves in 2 of a position goal's 3
+  // directions (the goal must lie in the arm's plane), and the coupling has rank 1.
+  const std::string out = tempDir("check_span") + "/check.txt";
+  EXPECT_EQ(runCli("check " + kSource + "/missions/planar3-reach.json > " + out), 0);
+  const std::string text = slurp(out);
+  EXPECT_NE(text.find("the joints move the goal in only 2 of its 3 directions"), std::string::npos) << text;
+  EXPECT_NE(text.find("coupling has rank < 3 at the start"), std::string::npos) << text;
+}
+
 }  // namespace
 }  // namespace rnsplan

@@ -41,9 +41,15 @@ int runCheck(const CheckOptions& opt) {
   std::printf("RNS at start dimension %d (driven coupling singular values", rns_dim);
   for (Eigen::Index i = 0; i < sv.size(); ++i) std::printf(" %.4g", sv(i));
   std::printf(" kg m^2)\n");
-  if (sv.size() == 3 && sv(2) < kNearSingularRatio * sv(0))
-    warnings.push_back("the coupling is nearly rank-deficient at the start (sigma_min / sigma_max = " +
-                       std::to_string(sv(2) / sv(0)) + ")");
+  if (sv.size() == 3 && sv(2) < kNearSingularRatio * sv(0)) {
+    char ratio[32];
+    std::snprintf(ratio, sizeof ratio, "%.3g", sv(2) / sv(0));
+    warnings.push_back(sv(2) <= kCouplingRankTolerance * sv(0)
+                           ? "the driven joints' coupling has rank < 3 at the start (a planar arm, or a singular "
+                             "pose): their reaction leaves some base rotation axes untouched"
+                           : "the coupling is nearly rank-deficient at the start (sigma_min / sigma_max = " +
+                                 std::string(ratio) + ")");
+  }
   std::printf("wheels       %s", scene.wheels.empty() ? "none\n" : "");
   for (int j : scene.wheels) {
     const Body& b = model.jointBody(j);
@@ -73,6 +79,11 @@ int runCheck(const CheckOptions& opt) {
     const TaskGoal goal(sys, task, scene.X_IB_start.linear(), scene.r_IG);
     const int dim = goal.effectiveDimension(scratch.ws, scene.q_start);
     std::printf("  %-22s %s, %d independent directions\n", task.name.c_str(), goal.describe().c_str(), dim);
+    if (dim < goal.dimension())
+      warnings.push_back("task \"" + task.name + "\": the joints move the goal in only " + std::to_string(dim) +
+                         " of its " + std::to_string(goal.dimension()) +
+                         " directions at the start, so the goal must lie on the set they reach (a planar arm's "
+                         "plane, say); otherwise drop the orientation or give the link more joints");
     if (dim > rns_dim)
       warnings.push_back("task \"" + task.name + "\": goal dimension " + std::to_string(dim) +
                          " exceeds the RNS dimension " + std::to_string(rns_dim) + " at the start" +
