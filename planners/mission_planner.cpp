@@ -465,12 +465,14 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
   for (TaskReport& r : plan.tasks) {
     plan.trajectory.tasks.push_back(TaskSpan{r.name, r.start_s, r.end_s});
     r.clearance_m = INFINITY;
+    const bool last = &r == &plan.tasks.back();  // the samples after the end (rest) count for it
     for (std::size_t i = 0; i < plan.trajectory.samples.size(); ++i) {
       const double ts = plan.trajectory.samples[i].t;
-      if (ts >= r.start_s - 1e-12 && ts <= r.end_s + dt) {
-        r.clearance_m = std::min(r.clearance_m, sample_clearance[i]);
+      if (ts >= r.start_s - 1e-12 && ts <= r.end_s + dt) r.clearance_m = std::min(r.clearance_m, sample_clearance[i]);
+      // The interval (t_i-1, t_i] belongs to the task that holds its midpoint.
+      const double mid = ts - 0.5 * dt;
+      if (i > 0 && mid >= r.start_s && (mid < r.end_s || last))
         r.attitude_error_rad = std::max(r.attitude_error_rad, interval_attitude_error[i]);
-      }
     }
     // The written samples are the product: where their interpolation leaves the null space by
     // more than the tolerance (a coarse output.dt), the task is not solved.

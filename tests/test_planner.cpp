@@ -410,7 +410,7 @@ TEST(CheckCli, WarnsAboutGoalsTheJointsCannotSpan) {
   const std::string out = tempDir("check_span") + "/check.txt";
   EXPECT_EQ(runCli("check " + kSource + "/missions/planar3-reach.json > " + out), 0);
   const std::string text = slurp(out);
-  EXPECT_NE(text.find("the joints move the goal in only 2 of its 3 directions"), std::string::npos) << text;
+  EXPECT_NE(text.find("the joints move the goal link in only 2 of the goal's 3 directions"), std::string::npos) << text;
   EXPECT_NE(text.find("coupling has rank < 3 at the start"), std::string::npos) << text;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <variant>
 
 #include "cli/commands.hpp"
 #include "collision/collision_query.hpp"
@@ -79,11 +80,11 @@ int runCheck(const CheckOptions& opt) {
     const TaskGoal goal(sys, task, scene.X_IB_start.linear(), scene.r_IG);
     const int dim = goal.effectiveDimension(scratch.ws, scene.q_start);
     std::printf("  %-22s %s, %d independent directions\n", task.name.c_str(), goal.describe().c_str(), dim);
-    if (dim < goal.dimension())
-      warnings.push_back("task \"" + task.name + "\": the joints move the goal in only " + std::to_string(dim) +
-                         " of its " + std::to_string(goal.dimension()) +
-                         " directions at the start, so the goal must lie on the set they reach (a planar arm's "
-                         "plane, say); otherwise drop the orientation or give the link more joints");
+    if (std::holds_alternative<Mission::LinkGoal>(task.goal) && dim < goal.dimension())
+      warnings.push_back("task \"" + task.name + "\": at the start pose the joints move the goal link in only " +
+                         std::to_string(dim) + " of the goal's " + std::to_string(goal.dimension()) +
+                         " directions (a singular pose, or a structure such as a planar arm's that never spans "
+                         "them; then the goal must lie on what the arm reaches)");
     if (dim > rns_dim)
       warnings.push_back("task \"" + task.name + "\": goal dimension " + std::to_string(dim) +
                          " exceeds the RNS dimension " + std::to_string(rns_dim) + " at the start" +

@@ -124,8 +124,9 @@ void setupSimulate(CLI::App& app, int& exit_code) {
       "that corrects only the integration error, and reports the base attitude error, the momentum\n"
       "residual, the CSV's base-pose prediction error, joint tracking, task errors at the task ends\n"
       "(from trajectory.json beside the CSV, else the last task at the final sample), the\n"
-      "clearance, and the samples against the URDF position and velocity limits. The CSV needs t, q.<joint> and dq.<joint> for every moving joint, in any order;\n"
-      "base.x .. base.qz are optional.\n"
+      "clearance, and the samples against the URDF position and velocity limits and the wheels'\n"
+      "speed and torque limits. The CSV needs t, q.<joint> and dq.<joint> for every moving joint,\n"
+      "in any order; base.x .. base.qz are optional.\n"
       "Exit: 0 within the mission's limits; 1 outside (the failed limits are named); 2 invalid input.");
   sub->add_option("mission", opt->mission, "mission file (JSON, format 1)")->required();
   sub->add_option("trajectory", opt->trajectory, "trajectory CSV (e.g. out/<mission>/trajectory.csv)")->required();

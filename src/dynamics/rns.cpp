@@ -10,9 +10,9 @@
 namespace rnsplan {
 namespace {
 
-// sigma_min^2 / sigma_max^2 above which rank 3 is certain from the closed-form eigenvalues of
-// R^T R (their rounding is ~1e-15 of sigma_max^2); the reported sigma_min then carries a
-// relative error below ~1e-7.
+// sigma_min^2 / sigma_max^2 above which rank 3 is certain from the eigenvalues of R^T R (their
+// rounding is ~1e-16 of sigma_max^2); sigma_min then carries an error below ~eps sigma_max /
+// (2 sqrt(1e-8)) ~ 1e-12 sigma_max.
 constexpr double kFullRankGramRatio = 1e-8;
 
 }  // namespace
@@ -36,16 +36,22 @@ const Eigen::MatrixXd& rnsProjector(const RobotModel& model, Workspace& ws, cons
   const int n = model.numJoints();
   if (n == 0) return ws.P;  // no joint, no null space: P is 0 x 0
   // Hbar^T = Q R (Golub & Van Loan 5.2), R upper trapezoidal with m = min(n, 3) rows, padded to
-  // 3 x 3. Hbar and R have the same singular values, and Q maps R's row space onto Hbar's.
-  ws.coupling_qr.compute(ws.Hbar.transpose());
+  // 3 x 3. Hbar and R have the same singular values, and Q maps R's row space onto Hbar's. With
+  // fewer than three joints Hbar^T itself is that factor (Q = I), and Eigen's QR of a wide
+  // matrix would allocate.
   const int m = std::min(n, 3);
   Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
-  for (int i = 0; i < m; ++i)
-    for (int j = i; j < 3; ++j) R(i, j) = ws.coupling_qr.matrixQR()(i, j);
-  // The eigenvalues of R^T R (closed form) are sigma^2 with absolute error ~eps sigma_max^2:
-  // when the smallest is clearly above that, Hbar has full rank 3 and Q's three columns span its
-  // row space. Otherwise the SVD of R decides the rank and gives the singular vectors.
-  ws.coupling_gram_eigen.computeDirect(R.transpose() * R, Eigen::EigenvaluesOnly);
+  if (n < 3) {
+    R.topRows(n) = ws.Hbar.transpose();
+  } else {
+    ws.coupling_qr.compute(ws.Hbar.transpose());
+    R = ws.coupling_qr.matrixQR().topRows<3>().triangularView<Eigen::Upper>();
+  }
+  // The eigenvalues of R^T R are sigma^2 to an absolute ~eps sigma_max^2 (Eigen's iterative
+  // symmetric solver): when the smallest is clearly above that, Hbar has full rank 3 and Q's
+  // three columns span its row space. Otherwise the SVD of R decides the rank and gives the
+  // singular vectors.
+  ws.coupling_gram_eigen.compute(R.transpose() * R, Eigen::EigenvaluesOnly);
   const Eigen::Vector3d lambda = ws.coupling_gram_eigen.eigenvalues().reverse().cwiseMax(0.0);
   ws.row_space.setZero(n, 3);
   if (m == 3 && lambda(2) > kFullRankGramRatio * lambda(0)) {
@@ -60,7 +66,7 @@ const Eigen::MatrixXd& rnsProjector(const RobotModel& model, Workspace& ws, cons
     // Left singular vectors of R with a nonzero singular value lie in its first m coordinates.
     ws.row_space.topRows(m) = ws.coupling_r_svd.matrixU().topRows(m);
   }
-  ws.row_space.applyOnTheLeft(ws.coupling_qr.householderQ());
+  if (n >= 3) ws.row_space.applyOnTheLeft(ws.coupling_qr.householderQ());
   const auto V = ws.row_space.leftCols(ws.coupling_rank);
   ws.P.setIdentity();
   ws.P.noalias() -= V.lazyProduct(V.transpose());  // coefficient-wise: n x n from rank <= 3

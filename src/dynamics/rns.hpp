@@ -19,7 +19,8 @@ constexpr double kCouplingRankTolerance = 1e-10;
 const Matrix3Xd& angularCoupling(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q);
 
 // ws.P = I - Hbar^+ Hbar (n x n, the orthogonal projector onto ker Hbar), ws.coupling_rank and
-// ws.coupling_singular_values from the SVD of Hbar. Runs angularCoupling.
+// ws.coupling_singular_values (from a QR of Hbar^T and its 3 x 3 factor, see rns.cpp). Runs
+// angularCoupling. Allocation-free.
 const Eigen::MatrixXd& rnsProjector(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q);
 
 // Orthonormal basis of ker Hbar (n x (n - rank)), from a full SVD. Not for hot loops: the sign

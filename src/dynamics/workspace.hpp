@@ -45,10 +45,10 @@ struct Workspace {
   Eigen::Matrix3d Hw;
 
   // rnsProjector: P = I - Hbar^+ Hbar (n x n), rank of Hbar and its singular values. Householder
-  // QR Hbar^T = Q R (n x 3); the singular values of Hbar are those of the 3 x 3 factor R (from the
-  // eigenvalues of R^T R when Hbar is well conditioned, else from the SVD R = U S W^T, which also
-  // gives the row space Q U of a rank-deficient Hbar). row_space holds those orthonormal columns.
-  // Fixed maximum sizes, so nothing allocates.
+  // QR Hbar^T = Q R (n x 3, n >= 3); the singular values of Hbar are those of the 3 x 3 factor R
+  // (from the eigenvalues of R^T R when Hbar is well conditioned, else from the SVD R = U S W^T,
+  // which also gives the row space Q U of a rank-deficient Hbar). row_space holds those
+  // orthonormal columns. Fixed maximum sizes, so nothing allocates.
   using CouplingTranspose = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, kMaxMovingJoints, 3>;
   Eigen::HouseholderQR<CouplingTranspose> coupling_qr;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> coupling_gram_eigen;

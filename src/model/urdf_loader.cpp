@@ -342,6 +342,7 @@ class Builder {
   std::string resolvePackageUri(const std::string& rest) const {
     namespace fs = std::filesystem;
     const std::string package = rest.substr(0, rest.find('/'));
+    if (package.empty()) return "package://" + rest;  // no package name: the scene names the URI
     const std::string inside = rest.size() > package.size() ? rest.substr(package.size() + 1) : "";
     std::vector<fs::path> candidates;
     const auto searchPath = [&](const char* variable, const char* subfolder) {
@@ -355,9 +356,10 @@ class Builder {
     };
     searchPath("ROS_PACKAGE_PATH", "");
     searchPath("AMENT_PREFIX_PATH", "share");
-    for (fs::path dir = fs::absolute(base_dir_).lexically_normal(); dir.has_relative_path(); dir = dir.parent_path())
-      if (dir.filename() == package) candidates.push_back(dir);
     std::error_code ec;
+    const fs::path urdf_dir = fs::absolute(base_dir_.empty() ? "." : base_dir_, ec).lexically_normal();
+    for (fs::path dir = urdf_dir; !ec && dir.has_relative_path(); dir = dir.parent_path())
+      if (dir.filename() == package) candidates.push_back(dir);
     for (const fs::path& dir : candidates)
       if (fs::is_directory(dir, ec)) return (dir / inside).lexically_normal().string();
     return "package://" + rest;

@@ -126,10 +126,14 @@ void expectHotPathAllocationFree(const RobotModel& model) {
   EXPECT_TRUE(std::isfinite(sink));
 }
 
-TEST(NoAlloc, HotPathOnARandomTree) {
-  test::RandomRobotSpec spec;
-  spec.moving_joints = 12;
-  expectHotPathAllocationFree(loadUrdfString(test::randomRobot(5, spec).urdf, "random.urdf"));
+TEST(NoAlloc, HotPathOnRandomTrees) {
+  // 1 and 2 joints: Hbar has fewer columns than rows, a separate branch of the projector.
+  for (const int joints : {1, 2, 3, 12}) {
+    SCOPED_TRACE(joints);
+    test::RandomRobotSpec spec;
+    spec.moving_joints = joints;
+    expectHotPathAllocationFree(loadUrdfString(test::randomRobot(5, spec).urdf, "random.urdf"));
+  }
 }
 
 TEST(NoAlloc, HotPathOnTheShippedRobots) {
