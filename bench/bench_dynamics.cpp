@@ -1,6 +1,6 @@
 // Google Benchmark of the dynamics hot paths, one set per robot found in robots/<name>/<name>.urdf:
-// BM_MassMatrix (crba), BM_AngularCoupling (Hbar from q), BM_RnsProjector (Hbar and P from q), BM_Gjm (generalized Jacobian of
-// the end-effector frame), BM_Rnea and BM_ForwardDynamics. Configurations are random within the
+// BM_MassMatrix (crba), BM_AngularCoupling (Hbar from q), BM_RnsProjector (Hbar and P from q),
+// BM_Gjm (generalized Jacobian of the end-effector frame), BM_Rnea and BM_ForwardDynamics. Configurations are random within the
 // joint limits (fixed seed) and cycled, so data-dependent work (the SVD's sweeps) is averaged.
 // Target: BM_RnsProjector/servicer7 (10 moving joints) under 1 us.
 #include <benchmark/benchmark.h>

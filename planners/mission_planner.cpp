@@ -359,7 +359,12 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
       report.time_cap_hit = report.time_cap_hit || found.time_cap_hit;
       plan.interrupted = plan.interrupted || found.interrupted;
       if (!found.solved) {
-        reasons.push_back(found.reason);
+        // A failed search with idle wheels: say how to let them help.
+        const bool idle_wheels = mission.reaction.wheels == WheelMode::Off && !scene.wheels.empty();
+        reasons.push_back(found.reason + (idle_wheels && !found.interrupted
+                                              ? "; the robot's reaction wheels are off: reaction.wheels \"assist\" "
+                                                "lets them help"
+                                              : ""));
         if (found.interrupted) break;
         continue;
       }
@@ -379,9 +384,6 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
     if (!report.solved) {
       for (std::size_t i = 0; i < reasons.size(); ++i)
         report.reason += (i ? "; with wheels: " : "") + reasons[i];
-      if (mission.reaction.wheels == WheelMode::Off && !scene.wheels.empty() && !plan.interrupted &&
-          report.reason.find("reaction.wheels") == std::string::npos)
-        report.reason += "; the robot's reaction wheels are off: reaction.wheels \"assist\" lets them help";
       plan.solved = false;
       plan.tasks.push_back(report);
       continue;

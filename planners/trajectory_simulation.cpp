@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "dynamics/crba.hpp"
 #include "dynamics/free_floating.hpp"
@@ -71,7 +72,12 @@ class Simulator {
   Simulator(const Mission& mission, const RobotModel& model, const CollisionWorld& world, const TrajectoryFile& file,
             const SimulationOptions& options)
       : mission_(mission), model_(model), world_(world), file_(file), options_(options), ws_(model), cws_(world),
-        zero_(Eigen::VectorXd::Zero(model.numJoints())) {}
+        zero_(Eigen::VectorXd::Zero(model.numJoints())), is_wheel_(model.numJoints(), false) {
+    for (const std::string& name : mission.robot.reaction_wheels) {
+      wheels_.push_back(*model.findJoint(name));  // validated with the mission
+      is_wheel_[wheels_.back()] = true;
+    }
+  }
 
   SimulationReport run(const FreeFloatingState& start);
 
@@ -93,6 +99,8 @@ class Simulator {
   Eigen::Quaterniond q_IB_start_;
   Eigen::VectorXd q_ref_, dq_ref_, ddq_ref_, tau_;
   Eigen::VectorXd zero_;  // n zeros
+  std::vector<int> wheels_;     // the mission's reaction wheels, joint indices
+  std::vector<bool> is_wheel_;  // per joint
   double linear_scale_ = 0.0, angular_scale_ = 0.0;
   double feedforward_max_ = 0.0;
   SimulationReport r_;
@@ -148,22 +156,20 @@ void Simulator::step(const TrajectorySample& a, const TrajectorySample& b, doubl
 }
 
 void Simulator::measureWheelTorque(const TrajectorySample& a, const TrajectorySample& b) {
-  if (mission_.robot.reaction_wheels.empty()) return;
+  if (wheels_.empty()) return;
   hermite(a, b, 0.5 * (a.t + b.t), q_ref_, dq_ref_, ddq_ref_);
   ddq_ref_ = (b.dq - a.dq) / (b.t - a.t);
   zeroMomentumInverseDynamics(model_, ws_, q_ref_, dq_ref_, ddq_ref_, zero_, tau_);
-  for (const std::string& name : mission_.robot.reaction_wheels) {
-    const int j = *model_.findJoint(name);
+  for (const int j : wheels_) {
     const double effort = model_.jointBody(j).effort_limit;
     if (effort > 0.0 && std::abs(tau_(j)) / effort > r_.wheel_torque_fraction_max) {
       r_.wheel_torque_fraction_max = std::abs(tau_(j)) / effort;
-      r_.wheel_torque_fraction_wheel = name;
+      r_.wheel_torque_fraction_wheel = model_.jointName(j);
     }
   }
 }
 
 void Simulator::measureSample(const TrajectorySample& s) {
-  const auto& wheels = mission_.robot.reaction_wheels;
   for (int j = 0; j < model_.numJoints(); ++j) {
     const Body& b = model_.jointBody(j);
     const double excess = std::max({0.0, b.lower - s.q(j), s.q(j) - b.upper});  // infinite limits: 0
@@ -172,7 +178,7 @@ void Simulator::measureSample(const TrajectorySample& s) {
       r_.joint_position_excess_joint = model_.jointName(j);
     }
     if (b.velocity_limit <= 0.0) continue;  // no velocity limit given
-    const bool wheel = std::find(wheels.begin(), wheels.end(), model_.jointName(j)) != wheels.end();
+    const bool wheel = is_wheel_[j];
     const double fraction =
         std::abs(s.dq(j)) / (b.velocity_limit * (wheel ? 1.0 : mission_.limits.joint_velocity_scale));
     if (fraction > r_.joint_velocity_fraction_max) {
@@ -245,7 +251,7 @@ void Simulator::addChecks() {
       r_.joint_position_excess_max, kCsvRoundingSlack, true);
   add("joint speed fraction max" + joinedName(r_.joint_velocity_fraction_joint),
       "<limit velocity> x limits.joint_velocity_scale", r_.joint_velocity_fraction_max, 1.0 + kCsvRoundingSlack, true);
-  if (!mission_.robot.reaction_wheels.empty()) {
+  if (!wheels_.empty()) {
     const std::string speed = "wheel speed fraction max" + joinedName(r_.wheel_speed_fraction_wheel);
     const std::string torque = "wheel torque fraction max" + joinedName(r_.wheel_torque_fraction_wheel);
     add(torque, "<limit effort>", r_.wheel_torque_fraction_max, 1.0 + kCsvRoundingSlack, true);

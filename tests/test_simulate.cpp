@@ -139,13 +139,14 @@ TEST_P(PlannedTrajectory, SimulatesReactionlessWithinTheMissionsLimits) {
 
   if (m.reaction.wheels != WheelMode::Off) {
     // Wheel torque two ways: the plan's I_w x central differences of the sampled rates, and the
-    // simulation's inverse dynamics under each interval's mean acceleration (base coupling
-    // included): within 2 % of each other and within the effort limits.
+    // simulation's inverse dynamics under each interval's mean acceleration. Both peak inside the
+    // long constant-acceleration arcs, so they differ by the rotor's coupling with the base that
+    // I_w q_ddot leaves out: observed 0.0021 of the effort limit; bound 0.005.
     const json report = json::parse(readText(dir.path() / "report.json"));
     const double planned = report["wheel_torque_fraction_max"].get<double>();
     const double simulated = r["wheel_torque_fraction_max"].get<double>();
     EXPECT_GT(planned, 0.1);  // the wheels work in this mission
-    EXPECT_NEAR(simulated, planned, 0.02);
+    EXPECT_NEAR(simulated, planned, 0.005);
     EXPECT_LE(simulated, 1.0);
     // A tighter expectation than the trajectory meets fails, named.
     json tight = json::parse(readText(mission));

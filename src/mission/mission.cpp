@@ -683,9 +683,11 @@ void validateMissionAgainstRobot(const Mission& m, const RobotModel& model) {
     return *j;
   };
   const auto link = [&](const std::string& name, const std::string& pointer) {
-    if (!model.findFrame(name))
+    const std::optional<int> f = model.findFrame(name);
+    if (!f)
       r.fail(pointer, "no link " + quote(name) + " in " + robot + " (" + suggestion(name, links) +
                           "links: " + joinNames(links) + ")");
+    return *f;
   };
   const auto withinLimits = [&](const JointValues& values, const std::string& pointer) {
     for (const auto& [name, value] : values) {
@@ -716,9 +718,8 @@ void validateMissionAgainstRobot(const Mission& m, const RobotModel& model) {
     } else {
       const std::string& name = std::get<Mission::LinkGoal>(m.tasks[i].goal).link;
       const std::string p = child(pg, "link");
-      link(name, p);
       // The goal link must move with an arm joint: not with the base alone, not with a wheel.
-      const int body = model.frames()[*model.findFrame(name)].body;
+      const int body = model.frames()[link(name, p)].body;
       if (body == 0)
         r.fail(p, quote(name) + " is the base link or fixed to it: it moves only with the base, whose attitude "
                   "the planner holds; name a link of an arm");
