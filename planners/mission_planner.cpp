@@ -1,6 +1,8 @@
 // Mission orchestration (see mission_planner.hpp).
 #include "planners/mission_planner.hpp"
 
+#include "planners/steered_planner.hpp"
+
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
@@ -30,6 +32,10 @@ constexpr double kWheelAngleBound = 1e9;
 // rotor's coupling with the base's motion and the sampled rates' finite differences, so any
 // reader of the samples finds the torque within the limit.
 constexpr double kWheelEffortShare = 0.98;
+// Price of wheel motion in the weighted RNS of "assist" (RnsSystem::drivenField): at 0.1 the
+// arm's own null-space motion is ten times cheaper than handing the same share of reaction to
+// the wheels, so the wheels take only what the arm would need loops for.
+constexpr double kAssistWheelShare = 0.1;
 // Longest RK4 step of the attitude measured over the written samples, s (output.dt = 0.01 s
 // gives one step per interval; the measure then agrees with `simulate` to ~1e-10 rad).
 constexpr double kMeasureStep = 0.01;
@@ -128,6 +134,45 @@ std::vector<PathPiece> reintegrate(const RnsSystem& sys, RnsScratch& scratch, co
   return pieces;
 }
 
+// The path pieces of a steered path (one per connection; each starts and ends at rest): full
+// configurations at the steering nodes, the wheels' rates from the driven ones (stateRates)
+// and their angles by Simpson's rule with the rate at the midpoint of the driven joints' cubic
+// Hermite interval, so that the wheel angles agree with the C1 curve the timing interpolates
+// to O(ds^5) (a rotor's angle does not change the coupling, its rate does).
+std::vector<PathPiece> steeredPieces(const RnsSystem& sys, RnsScratch& scratch, const std::vector<SteeredPath>& path,
+                                     const Eigen::VectorXd& q_start) {
+  std::vector<PathPiece> pieces;
+  Eigen::VectorXd state = sys.statePart(q_start);
+  const int na = sys.numDriven(), nw = sys.stateSize() - na;
+  const auto rates_at = [&](const Eigen::VectorXd& x_a, const Eigen::VectorXd& dx_a) {
+    state.head(na) = x_a;
+    sys.couplingMaps(scratch, sys.fullConfiguration(state));
+    return sys.stateRates(scratch, dx_a);
+  };
+  for (const SteeredPath& connection : path) {
+    PathPiece piece;
+    piece.ds = 1.0 / static_cast<double>(connection.nodes.size() - 1);
+    const double h = piece.ds;
+    Eigen::VectorXd wheels = state.tail(nw), previous;
+    for (std::size_t k = 0; k < connection.nodes.size(); ++k) {
+      const Eigen::VectorXd rates = rates_at(connection.nodes[k], connection.rates[k]);
+      if (k > 0 && nw > 0) {
+        const Eigen::VectorXd &x0 = connection.nodes[k - 1], &x1 = connection.nodes[k];
+        const Eigen::VectorXd &t0 = connection.rates[k - 1], &t1 = connection.rates[k];
+        const Eigen::VectorXd mid = rates_at(0.5 * (x0 + x1) + h / 8.0 * (t0 - t1), 1.5 * (x1 - x0) / h - 0.25 * (t0 + t1));
+        wheels += h / 6.0 * (previous.tail(nw) + 4.0 * mid.tail(nw) + rates.tail(nw));
+      }
+      state.head(na) = connection.nodes[k];
+      state.tail(nw) = wheels;
+      piece.q.push_back(sys.fullConfiguration(state));
+      piece.tangent.push_back(sys.fullRates(rates));
+      previous = rates;
+    }
+    pieces.push_back(std::move(piece));
+  }
+  return pieces;
+}
+
 }  // namespace
 
 MissionScene loadMissionScene(const Mission& mission) {
@@ -199,7 +244,8 @@ MissionScene loadMissionScene(const Mission& mission) {
   return scene;
 }
 
-RnsSystem taskSystem(const RobotModel& model, const MissionScene& scene, bool with_wheels, const Eigen::VectorXd& q) {
+RnsSystem taskSystem(const RobotModel& model, const MissionScene& scene, bool with_wheels, const Eigen::VectorXd& q,
+                     double wheel_share) {
   const auto contains = [](const std::vector<int>& v, int j) { return std::find(v.begin(), v.end(), j) != v.end(); };
   JointSplit split;
   for (int j = 0; j < model.numJoints(); ++j)
@@ -208,6 +254,7 @@ RnsSystem taskSystem(const RobotModel& model, const MissionScene& scene, bool wi
   if (with_wheels) {
     split.compensating.insert(split.compensating.end(), scene.wheels.begin(), scene.wheels.end());
     split.wheels = scene.wheels;
+    split.wheel_share = wheel_share;
   }
   std::vector<int> joints = split.driven;
   joints.insert(joints.end(), split.compensating.begin(), split.compensating.end());
@@ -294,6 +341,10 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
   // Largest point displacement between two collision checks: below the padding, so a motion
   // between two states with clearance >= padding cannot reach contact (see rns_system.hpp).
   const double step = padding > 0.0 ? std::min(padding, 0.02) : 0.005;
+  // The steering search plans the driven joints with the wheels' rates following from them; a
+  // compensating arm (reaction.compensators) has positions of its own that the path carries,
+  // which the control-based planners handle.
+  const bool steered = mission.planner.algorithm == PlannerAlgorithm::RrtConnect && scene.compensators.empty();
 
   CollisionWorkspace cws(*scene.world);
   const FreeFloatingBase base{R_IB, scene.r_IG};
@@ -314,76 +365,94 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
       plan.tasks.push_back(report);
       continue;
     }
-    // "assist" tries the arm's own null space first and lets the wheels help only when that
-    // fails; "only" lets the wheels absorb everything from the start.
-    std::vector<bool> attempts;
-    if (mission.reaction.wheels != WheelMode::Only) attempts.push_back(false);
-    if (mission.reaction.wheels != WheelMode::Off) attempts.push_back(true);
-    const std::uint64_t budget = mission.planner.max_propagations.value_or(TaskPlanRequest{}.max_propagations);
+    const std::uint64_t budget = mission.planner.max_propagations.value_or(
+        steered ? SteeredPlanRequest{}.max_work : TaskPlanRequest{}.max_propagations);
     const Eigen::VectorXd q_task_start = q;
     std::vector<std::string> reasons;
-    for (std::size_t attempt = 0; attempt < attempts.size() && !report.solved; ++attempt) {
-      auto sys = std::make_unique<RnsSystem>(taskSystem(model, scene, attempts[attempt], q));
+    {
+      // "only": the wheels absorb every reaction; "assist": one weighted RNS over arm and wheels
+      // in which wheel motion is expensive (RnsSystem::drivenField), so the arm nulls what it
+      // can and the wheels take the rest; "off": the arm's own RNS.
+      const bool with_wheels = mission.reaction.wheels != WheelMode::Off;
+      const double wheel_share = mission.reaction.wheels == WheelMode::Assist ? kAssistWheelShare : INFINITY;
+      auto sys = std::make_unique<RnsSystem>(taskSystem(model, scene, with_wheels, q, wheel_share));
       RnsScratch scratch(model);
       const TaskGoal goal(*sys, task, R_IB, scene.r_IG);
       report.rns_dimension = sys->rnsDimension(scratch, q);
       report.goal_dimension = goal.effectiveDimension(scratch.ws, q);
-      report.wheels_used = attempts[attempt];
+      report.wheels_used = with_wheels;
       report.goal_errors = goal.errors(scratch.ws, q);
-      if (report.rns_dimension < report.goal_dimension) {
-        reasons.push_back("the goal (" + goal.describe() + ") has dimension " + std::to_string(report.goal_dimension) +
-                          " but the reaction null space has dimension " + std::to_string(report.rns_dimension) +
-                          " here (" + std::to_string(sys->numDriven()) + " driven joints, coupling rank " +
-                          std::to_string(scratch.rank) + (attempts[attempt] ? ", wheels helping" : "") +
-                          "): the arm cannot reach it without disturbing the attitude; drop the "
-                          "orientation, name fewer joints, or let wheels help (reaction.wheels)");
-        continue;
+      const auto collision_free = [&](const Eigen::VectorXd& qf) { return !inCollision(*scene.world, cws, base, qf); };
+      const std::uint32_t seed = mission.planner.seed + static_cast<std::uint32_t>(7919 * t);
+      std::function<void(const SearchProgress&)> progress;
+      if (options.progress) progress = [&](const SearchProgress& p) { options.progress(task.name, p); };
+      std::vector<PathPiece> pieces;
+      bool found_path = false, interrupted = false;
+      std::string reason;
+      if (steered) {
+        SteeredPlanRequest req;
+        req.system = sys.get();
+        req.goal = &goal;
+        req.start = sys->statePart(q).head(sys->numDriven());
+        req.collision_free = collision_free;
+        req.seed = seed;
+        req.max_work = budget;
+        req.time_limit_s = mission.planner.time_limit_s;
+        req.step = step;
+        req.interrupt = options.interrupt;
+        req.progress = progress;
+        const SteeredPlanResult found = planTaskSteered(req);
+        report.planning_time_s = found.planning_time_s;
+        report.propagations = found.work;
+        report.time_cap_hit = found.time_cap_hit;
+        found_path = found.solved, interrupted = found.interrupted, reason = found.reason;
+        if (found.solved) pieces = steeredPieces(*sys, scratch, found.path, q);
+      } else {
+        TaskPlanRequest req;
+        req.system = sys.get();
+        req.goal = &goal;
+        req.start = sys->statePart(q);
+        req.collision_free = collision_free;
+        req.algorithm = mission.planner.algorithm;
+        req.seed = seed;
+        req.max_propagations = budget;
+        req.time_limit_s = mission.planner.time_limit_s;
+        req.step = step;
+        req.interrupt = options.interrupt;
+        req.progress = progress;
+        const TaskPlanResult found = planTask(req);
+        report.planning_time_s = found.planning_time_s;
+        report.propagations = found.propagations;
+        report.time_cap_hit = found.time_cap_hit;
+        found_path = found.solved, interrupted = found.interrupted, reason = found.reason;
+        if (found.solved) pieces = reintegrate(*sys, scratch, goal, found, req.start, step, attitude, held);
       }
-      TaskPlanRequest req;
-      req.system = sys.get();
-      req.goal = &goal;
-      req.start = sys->statePart(q);
-      req.collision_free = [&](const Eigen::VectorXd& qf) { return !inCollision(*scene.world, cws, base, qf); };
-      req.algorithm = mission.planner.algorithm;
-      req.seed = mission.planner.seed + static_cast<std::uint32_t>(7919 * t + 104729 * attempt);
-      // An assist search gets half the budget for each of its two attempts.
-      req.max_propagations = std::max<std::uint64_t>(1, budget / attempts.size());
-      req.time_limit_s = mission.planner.time_limit_s / static_cast<double>(attempts.size());
-      req.step = step;
-      req.interrupt = options.interrupt;
-      if (options.progress) req.progress = [&](const SearchProgress& p) { options.progress(task.name, p); };
-
-      const TaskPlanResult found = planTask(req);
-      report.planning_time_s += found.planning_time_s;
-      report.propagations += found.propagations;
-      report.time_cap_hit = report.time_cap_hit || found.time_cap_hit;
-      plan.interrupted = plan.interrupted || found.interrupted;
-      if (!found.solved) {
+      plan.interrupted = plan.interrupted || interrupted;
+      if (!found_path) {
         // A failed search with idle wheels: say how to let them help.
         const bool idle_wheels = mission.reaction.wheels == WheelMode::Off && !scene.wheels.empty();
-        reasons.push_back(found.reason + (idle_wheels && !found.interrupted
-                                              ? "; the robot's reaction wheels are off: reaction.wheels \"assist\" "
-                                                "lets them help"
-                                              : ""));
-        if (found.interrupted) break;
-        continue;
+        reasons.push_back(reason + (idle_wheels && !interrupted
+                                        ? "; the robot's reaction wheels are off: reaction.wheels \"assist\" "
+                                          "lets them help"
+                                        : ""));
+      } else {
+        for (PathPiece& piece : pieces) {
+          TimedTaskPiece tp;
+          tp.timed = timeParametrize(std::move(piece), limits);
+          tp.start = clock;
+          tp.system = sys.get();
+          clock += tp.timed.duration();
+          q = tp.timed.path.q.back();
+          timed.push_back(std::move(tp));
+        }
+        report.solved = true;
+        report.goal_errors = goal.errors(scratch.ws, q);
+        systems.push_back(std::move(sys));
       }
-      for (PathPiece& piece : reintegrate(*sys, scratch, goal, found, req.start, step, attitude, held)) {
-        TimedTaskPiece tp;
-        tp.timed = timeParametrize(std::move(piece), limits);
-        tp.start = clock;
-        tp.system = sys.get();
-        clock += tp.timed.duration();
-        q = tp.timed.path.q.back();
-        timed.push_back(std::move(tp));
-      }
-      report.solved = true;
-      report.goal_errors = goal.errors(scratch.ws, q);
-      systems.push_back(std::move(sys));
     }
     if (!report.solved) {
       for (std::size_t i = 0; i < reasons.size(); ++i)
-        report.reason += (i ? "; with wheels: " : "") + reasons[i];
+        report.reason += (i ? "; " : "") + reasons[i];
       plan.solved = false;
       plan.tasks.push_back(report);
       continue;

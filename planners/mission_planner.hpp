@@ -40,8 +40,10 @@ MissionScene loadMissionScene(const Mission& mission);
 // The system a task plans with: every joint but the wheels and the compensators is driven;
 // the compensators compensate, and so do the wheels when with_wheels (otherwise they stay at
 // their values in q). Bounds from the URDF limits; continuous joints get one turn either way
-// of q, wheels turn freely.
-RnsSystem taskSystem(const RobotModel& model, const MissionScene& scene, bool with_wheels, const Eigen::VectorXd& q);
+// of q, wheels turn freely. wheel_share: the price of wheel motion in the weighted RNS of
+// RnsSystem::drivenField (INFINITY: the wheels absorb everything, "only").
+RnsSystem taskSystem(const RobotModel& model, const MissionScene& scene, bool with_wheels, const Eigen::VectorXd& q,
+                     double wheel_share = INFINITY);
 
 // Necessary reachability of every link goal: the goal lies inside the sphere that the link's
 // chain can sweep from its first moving joint (chain lengths, prismatic ranges, and the base's

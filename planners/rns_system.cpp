@@ -158,6 +158,48 @@ Eigen::VectorXd RnsSystem::stateRates(const RnsScratch& s, const Eigen::VectorXd
   return out;
 }
 
+const Eigen::VectorXd& RnsSystem::fullFromDriven(RnsScratch& s, const Eigen::VectorXd& x_a) const {
+  s.q_full = q_fixed_;
+  for (int k = 0; k < numDriven(); ++k) s.q_full(split_.driven[k]) = x_a(k);
+  return s.q_full;
+}
+
+void RnsSystem::drivenField(RnsScratch& s, const Eigen::VectorXd& x_a, const Eigen::VectorXd& v, Eigen::VectorXd& dq_a,
+                            Eigen::MatrixXd* Pi) const {
+  const int na = numDriven(), nw = stateSize() - na;
+  if (split_.wheel_share == INFINITY && nw > 0) {  // the wheels absorb every reaction
+    dq_a = v;
+    if (Pi) Pi->setIdentity(na, na);
+    return;
+  }
+  angularCoupling(model_, s.ws, fullFromDriven(s, x_a));
+  s.A.resize(3, na);
+  for (int k = 0; k < na; ++k) s.A.col(k) = s.ws.Hbar.col(split_.driven[k]);
+  s.S.noalias() = s.A * s.A.transpose();
+  if (split_.wheel_share > 0.0 && nw > 0) {
+    s.B.resize(3, nw);
+    for (int k = 0; k < nw; ++k) s.B.col(k) = s.ws.Hbar.col(split_.compensating[k]);
+    const Eigen::Matrix3d BBt = s.B * s.B.transpose();
+    s.S += (split_.wheel_share * s.S.trace() / std::max(BBt.trace(), 1e-300)) * BBt;
+  }
+  // S^+ from its eigen-decomposition: eigenvalues below kRelative * lambda_max are structural
+  // zeros (a planar arm: rank 1) or beyond what the decomposition resolves (~1e-16 lambda_max).
+  constexpr double kRelative = 1e-12;
+  s.S_eigen.compute(s.S);
+  const Eigen::Vector3d lambda = s.S_eigen.eigenvalues();
+  Eigen::Vector3d inv = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 3; ++i)
+    if (lambda(i) > kRelative * lambda(2)) inv(i) = 1.0 / lambda(i);
+  const Eigen::Matrix3d S_pinv = s.S_eigen.eigenvectors() * inv.asDiagonal() * s.S_eigen.eigenvectors().transpose();
+  s.Av.noalias() = S_pinv * (s.A * v);
+  dq_a = v;
+  dq_a.noalias() -= s.A.transpose() * s.Av;
+  if (Pi) {
+    Pi->setIdentity(na, na);
+    Pi->noalias() -= s.A.transpose() * (S_pinv * s.A);
+  }
+}
+
 Eigen::VectorXd RnsSystem::normalize(const Eigen::VectorXd& dstate, double gain) const {
   const double speed = pointSpeedBound(dstate);
   if (speed <= 0.0) return dstate;

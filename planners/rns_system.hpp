@@ -23,6 +23,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <functional>
 #include <vector>
@@ -46,6 +47,10 @@ struct JointSplit {
   std::vector<int> driven;
   std::vector<int> compensating;
   std::vector<int> wheels;  // the compensating joints that are reaction wheels
+  // Relative cost share of wheel motion in the weighted RNS of drivenField (only when every
+  // compensating joint is a wheel): 0 = the arm nulls everything itself (pure RNS), INFINITY =
+  // the wheels absorb everything, in between = "assist" (see drivenField).
+  double wheel_share = 0.0;
 };
 
 // Per-thread scratch of an RnsSystem.
@@ -55,6 +60,11 @@ struct RnsScratch {
   Eigen::MatrixXd Hbar_a, Hbar_c, K, M, Mw, P, P_w, N_c;
   Eigen::VectorXd c_singular_values;
   int rank = 0;  // rank of M
+  // drivenField buffers (sized once; the field does not allocate).
+  Eigen::VectorXd q_full, Av;
+  Eigen::MatrixXd A, B;
+  Eigen::Matrix3d S;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> S_eigen;
 };
 
 class RnsSystem {
@@ -91,6 +101,21 @@ class RnsSystem {
   // State rates for reactionless driven rates dq_a (in ker M): [dq_a; K dq_a + null-space].
   // Needs couplingMaps at the same q.
   Eigen::VectorXd stateRates(const RnsScratch& s, const Eigen::VectorXd& dq_a) const;
+
+  // The reactionless driven rate closest to v (Nenchev's RNS projector, weighted over arm and
+  // wheels): minimizes |dq_a - v|^2 + |dq_w|^2 / eps subject to Hbar_a dq_a + Hbar_w dq_w = 0,
+  // eps = wheel_share * tr(Hbar_a Hbar_a^T) / tr(Hbar_w Hbar_w^T) (a relative price, so that
+  // wheel_share is unit-free). Solution: dq_a = v - A^T S^+ A v, A = Hbar_a,
+  // S = A A^T + eps Hbar_w Hbar_w^T; eps = 0 is the plain projector I - A^+ A, eps = INFINITY
+  // gives dq_a = v. The wheels' rates then follow from stateRates. x_a: driven joints (the
+  // other state joints at their q_fixed values: wheel angles do not change Hbar). Pi, when
+  // given, receives the n_a x n_a matrix of the map v -> dq_a. Allocation-free after the first
+  // call with a given size.
+  void drivenField(RnsScratch& s, const Eigen::VectorXd& x_a, const Eigen::VectorXd& v, Eigen::VectorXd& dq_a,
+                   Eigen::MatrixXd* Pi = nullptr) const;
+  double wheelShare() const { return split_.wheel_share; }
+  // Full configuration for driven joints x_a, every other joint at q_fixed (into s.q_full).
+  const Eigen::VectorXd& fullFromDriven(RnsScratch& s, const Eigen::VectorXd& x_a) const;
 
   // Steering laws (unit-speed-normalized). gain: rate (1/time) of the final exponential
   // convergence, so the law slows down smoothly instead of chattering. Return state rates.

@@ -79,6 +79,18 @@ GoalErrors TaskGoal::errors(Workspace& ws, const Eigen::VectorXd& q_full) const 
   return err;
 }
 
+void TaskGoal::normalizedResidual(Workspace& ws, const Eigen::VectorXd& q_full, Eigen::VectorXd& e) const {
+  e.resize(dimension_);
+  if (!frame_) {
+    const Eigen::VectorXd q = system_.statePart(q_full);
+    for (int i = 0; i < dimension_; ++i) e(i) = (goal_value_[i] - q(goal_index_[i])) / tol_.joint_rad;
+    return;
+  }
+  const Eigen::Isometry3d X_IF = linkPose(ws, q_full);
+  e.head<3>() = (p_goal_ - X_IF.translation()) / tol_.position_m;
+  if (R_goal_) e.tail<3>() = rotationVector(*R_goal_ * X_IF.linear().transpose()) / tol_.orientation_rad;
+}
+
 int TaskGoal::effectiveDimension(Workspace& ws, const Eigen::VectorXd& q_full) const {
   Eigen::VectorXd e;
   Eigen::MatrixXd J;

@@ -37,6 +37,10 @@ class TaskGoal : public TaskErrorModel {
   int effectiveDimension(Workspace& ws, const Eigen::VectorXd& q_full) const;
 
   GoalErrors errors(Workspace& ws, const Eigen::VectorXd& q_full) const;
+  // The goal error at q as a vector in tolerance units (position / position_m, rotation vector /
+  // orientation_rad, joint errors / joint_rad): the goal is satisfied when its norm per
+  // component group is <= 1. The base placed as for errors(); for inverse kinematics.
+  void normalizedResidual(Workspace& ws, const Eigen::VectorXd& q_full, Eigen::VectorXd& e) const;
   bool satisfied(const GoalErrors& err) const { return err.normalized <= 1.0; }
   // A short description for messages, e.g. `link "arm_ee" position+orientation`.
   std::string describe() const;

@@ -309,7 +309,7 @@ TEST_F(MissionTest, MinimalMissionGetsTheDefaults) {
   EXPECT_FALSE(m.reaction.compensators);
   EXPECT_EQ(m.limits.joint_velocity_scale, 1.0);
   EXPECT_EQ(m.limits.joint_acceleration_rad_s2, 1.0);
-  EXPECT_EQ(m.planner.algorithm, PlannerAlgorithm::Rrt);
+  EXPECT_EQ(m.planner.algorithm, PlannerAlgorithm::RrtConnect);
   EXPECT_EQ(m.planner.time_limit_s, 10.0);
   EXPECT_EQ(m.planner.seed, 1u);
   EXPECT_FALSE(m.planner.max_propagations);
@@ -334,7 +334,7 @@ TEST_F(MissionTest, EnumNamesRoundTrip) {
   EXPECT_STREQ(toString(WheelMode::Assist), "assist");
   EXPECT_STREQ(toString(WheelMode::Only), "only");
   for (PlannerAlgorithm a : {PlannerAlgorithm::Rrt, PlannerAlgorithm::Sst, PlannerAlgorithm::Kpiece,
-                             PlannerAlgorithm::Est, PlannerAlgorithm::Pdst}) {
+                             PlannerAlgorithm::Est, PlannerAlgorithm::Pdst, PlannerAlgorithm::RrtConnect}) {
     json doc = json::parse(kMinimalMission);
     doc["planner"] = {{"algorithm", toString(a)}};
     EXPECT_EQ(parse(doc).planner.algorithm, a) << toString(a);

@@ -383,17 +383,30 @@ TEST(PlanCli, InterruptStopsTheSearchWritesTheReportAndExits130) {
   EXPECT_EQ(report["tasks"][0]["reason"].get<std::string>(), "interrupted");
 }
 
-TEST(PlanCli, GoalWithMoreDimensionsThanTheRnsFailsWithThatReason) {
-  // A full pose goal (6-D) for ETS-VII's 6-DOF arm without wheels: RNS dimension 3.
+TEST(PlanCli, GoalWithMoreDimensionsThanTheRnsIsSearchedNotRefused) {
+  // A full pose goal (6-D) for ETS-VII's 6-DOF arm without wheels: RNS dimension 3. The RNS
+  // distribution is bracket-generating (PHYSICS.md sec. 3), so the goal is reachable in
+  // principle: the planner searches (here on a small budget) instead of refusing at once, and
+  // an unsolved search says what it tried.
   const std::string path = writeMission("ets7-reach-target", [](nlohmann::json& m) {
     m["tasks"][0]["goal"]["rpy"] = {0.0, 0.0, 0.0};
+    m["planner"]["max_propagations"] = 20000;
   });
   const std::string out = tempDir("dimension");
-  EXPECT_EQ(runCli("plan " + path + " -o " + out + " --quiet"), 1);
+  const int code = runCli("plan " + path + " -o " + out + " --quiet --time-limit 600");
+  ASSERT_TRUE(code == 0 || code == 1) << code;
   const nlohmann::json report = nlohmann::json::parse(slurp(out + "/report.json"));
-  const std::string reason = report["tasks"][0]["reason"].get<std::string>();
-  EXPECT_NE(reason.find("dimension 6"), std::string::npos) << reason;
-  EXPECT_NE(reason.find("reaction null space has dimension 3"), std::string::npos) << reason;
+  const nlohmann::json& task = report["tasks"][0];
+  EXPECT_EQ(task["goal_dimension"].get<int>(), 6);
+  EXPECT_EQ(task["rns_dimension"].get<int>(), 3);
+  EXPECT_GT(task["propagations"].get<std::uint64_t>(), 0u);  // it searched
+  if (code == 1) {
+    const std::string reason = task["reason"].get<std::string>();
+    EXPECT_NE(reason.find("steered connections tried"), std::string::npos) << reason;
+    EXPECT_EQ(reason.find("without disturbing the attitude"), std::string::npos) << reason;
+  } else {
+    EXPECT_LE(report["attitude_error_rad_max"].get<double>(), 1e-6);
+  }
 }
 
 TEST(PlanCli, UnreachableGoalIsInvalidInput) {

@@ -53,6 +53,7 @@ const char* toString(PlannerAlgorithm algorithm) {
     case PlannerAlgorithm::Kpiece: return "kpiece";
     case PlannerAlgorithm::Est: return "est";
     case PlannerAlgorithm::Pdst: return "pdst";
+    case PlannerAlgorithm::RrtConnect: return "rrtconnect";
   }
   return "?";
 }
@@ -441,7 +442,7 @@ Mission::Planner parsePlanner(const Reader& r, const json& j, const std::string&
   Mission::Planner planner;
   if (const json* v = Reader::find(j, "algorithm"))
     planner.algorithm = static_cast<PlannerAlgorithm>(
-        r.choice(*v, child(p, "algorithm"), {"rrt", "sst", "kpiece", "est", "pdst"}));
+        r.choice(*v, child(p, "algorithm"), {"rrt", "sst", "kpiece", "est", "pdst", "rrtconnect"}));
   if (const json* v = Reader::find(j, "time_limit_s"))
     planner.time_limit_s = r.positive(*v, child(p, "time_limit_s"), "s");
   if (const json* v = Reader::find(j, "seed"))

@@ -34,9 +34,11 @@ struct Pose {
 Eigen::Isometry3d poseToIsometry(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy);
 
 enum class WheelMode { Off, Assist, Only };
-enum class PlannerAlgorithm { Rrt, Sst, Kpiece, Est, Pdst };
+// RrtConnect: bidirectional search with the RNS steering function (planners/steered_planner);
+// the others are OMPL control-based planners over steering laws (planners/rns_planner).
+enum class PlannerAlgorithm { Rrt, Sst, Kpiece, Est, Pdst, RrtConnect };
 
-// The names used in the mission file: "off", "assist", "only"; "rrt", "sst", ...
+// The names used in the mission file: "off", "assist", "only"; "rrtconnect", "rrt", "sst", ...
 const char* toString(WheelMode mode);
 const char* toString(PlannerAlgorithm algorithm);
 
@@ -105,7 +107,7 @@ struct Mission {
   };
 
   struct Planner {
-    PlannerAlgorithm algorithm = PlannerAlgorithm::Rrt;
+    PlannerAlgorithm algorithm = PlannerAlgorithm::RrtConnect;
     double time_limit_s = 10.0;  // per task, > 0
     std::uint32_t seed = 1;
     std::optional<std::uint64_t> max_propagations;  // budget per task, >= 1

@@ -1,0 +1,129 @@
+// Steering-function tests: connections across the RNS distribution land exactly on their target
+// with zero attitude change (checked by an independent attitude integration of the returned
+// nodes), are pure functions of their endpoints, and the weighted arm + wheel field of "assist"
+// is reactionless for arm and wheels together.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "dynamics/free_floating.hpp"
+#include "dynamics/rns.hpp"
+#include "mission/mission.hpp"
+#include "planners/mission_planner.hpp"
+#include "planners/rns_steering.hpp"
+#include "trajectory/time_parametrization.hpp"
+
+namespace rnsplan {
+namespace {
+
+const std::string kSource = RNSPLAN_SOURCE_DIR;
+
+// Base rotation along the C1 Hermite curve through the path's nodes and rates (the curve the
+// planner hands to the timing), RK4 with 8 sub-steps per interval.
+double attitudeChange(const RnsSystem& sys, const SteeredPath& path) {
+  const RobotModel& model = sys.model();
+  Workspace ws(model);
+  RnsScratch s(model);
+  PathPiece piece;
+  piece.ds = 1.0 / static_cast<double>(path.nodes.size() - 1);
+  for (std::size_t k = 0; k < path.nodes.size(); ++k) {
+    piece.q.push_back(sys.fullFromDriven(s, path.nodes[k]));
+    Eigen::VectorXd dq = Eigen::VectorXd::Zero(model.numJoints());
+    for (int i = 0; i < sys.numDriven(); ++i) dq(sys.driven()[i]) = path.rates[k](i);
+    piece.tangent.push_back(dq);
+  }
+  const Eigen::Quaterniond q = integrateBaseAttitude(
+      model, ws, [&](double x, Eigen::VectorXd& qs, Eigen::VectorXd& dqs) { qs = piece.at(x), dqs = piece.slope(x); },
+      0.0, piece.length(), 8 * static_cast<int>(path.nodes.size() - 1), Eigen::Quaterniond::Identity());
+  return Eigen::AngleAxisd(q).angle();
+}
+
+TEST(RnsSteering, ConnectsAcrossTheDistributionWithoutTurningTheBase) {
+  const Mission mission = parseMissionFile(kSource + "/missions/servicer7-reach-handle.json");
+  const MissionScene scene = loadMissionScene(mission);
+  const RobotModel& model = *scene.model;
+  const RnsSystem sys = taskSystem(model, scene, false, scene.q_start);
+  RnsScratch s(model);
+  SteeringOptions options;
+  options.step = 0.01;
+  const RnsSteering steering(sys, options);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const Eigen::VectorXd from = sys.statePart(scene.q_start).head(sys.numDriven());
+  int solved = 0;
+  const int trials = 10;
+  for (int trial = 0; trial < trials; ++trial) {
+    // A target reachable by construction: the end of a random Fourier control of the RNS
+    // field (loops of ~0.4 rad amplitude), so its displacement has a part across the 4-D
+    // distribution (7 joints); the steering function is not told that control.
+    Eigen::MatrixXd witness(sys.numDriven(), 2 * options.harmonics + 1);
+    for (int i = 0; i < witness.rows(); ++i)
+      for (int m = 0; m < witness.cols(); ++m) witness(i, m) = (m == 0 ? 0.1 : 0.4) * unit(rng);
+    const Eigen::VectorXd to = steering.integrate(s, from, witness, 400, nullptr, nullptr);
+    SteeredPath path;
+    std::uint64_t work = 0;
+    if (!steering.steer(s, from, to, path, work)) continue;
+    ++solved;
+    EXPECT_EQ(path.nodes.front(), from);
+    EXPECT_EQ(path.nodes.back(), to);
+    // Reactionless at every node to rounding ...
+    for (std::size_t k = 0; k < path.nodes.size(); ++k) {
+      angularCoupling(model, s.ws, sys.fullFromDriven(s, path.nodes[k]));
+      Eigen::VectorXd dq = Eigen::VectorXd::Zero(model.numJoints());
+      for (int i = 0; i < sys.numDriven(); ++i) dq(sys.driven()[i]) = path.rates[k](i);
+      ASSERT_LT(baseAngularVelocity(s.ws, dq).norm(), 1e-12 * std::max(1.0, dq.norm()));
+    }
+    // ... and along the interpolated curve (RK4 nodes at <= 1 cm of point motion: ~1e-12 rad
+    // expected; 1e-9 is 1000 times below the missions' 1e-6 tolerance).
+    const double steered_turn = attitudeChange(sys, path);
+    EXPECT_LT(steered_turn, 1e-9) << "trial " << trial;
+    // A straight joint-space line to the same target would turn the base: the target really
+    // lies across the distribution.
+    Workspace ws(model);
+    const Eigen::VectorXd qa = sys.fullFromDriven(s, from), qb = sys.fullFromDriven(s, to);
+    const Eigen::Quaterniond straight = integrateBaseAttitude(
+        model, ws, [&](double x, Eigen::VectorXd& qs, Eigen::VectorXd& dqs) { qs = qa + x * (qb - qa), dqs = qb - qa; },
+        0.0, 1.0, 200, Eigen::Quaterniond::Identity());
+    EXPECT_GT(Eigen::AngleAxisd(straight).angle(), 100.0 * std::max(steered_turn, 1e-9));
+    // Pure function of the endpoints: the same request gives the same nodes.
+    SteeredPath again;
+    ASSERT_TRUE(steering.steer(s, from, to, again, work));
+    EXPECT_EQ(again.nodes.size(), path.nodes.size());
+    EXPECT_EQ(again.nodes[path.nodes.size() / 2], path.nodes[path.nodes.size() / 2]);
+  }
+  EXPECT_GE(solved, 8) << "of " << trials;
+}
+
+TEST(RnsSteering, AssistFieldIsReactionlessForArmAndWheelsTogether) {
+  const Mission mission = parseMissionFile(kSource + "/missions/servicer7-wheels-assist.json");
+  const MissionScene scene = loadMissionScene(mission);
+  const RobotModel& model = *scene.model;
+  RnsSystem sys = taskSystem(model, scene, true, scene.q_start, 0.1);
+  RnsScratch s(model);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const Eigen::VectorXd x = sys.statePart(scene.q_start).head(sys.numDriven());
+  double wheel_share_sum = 0.0;
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd v(sys.numDriven());
+    for (int i = 0; i < v.size(); ++i) v(i) = unit(rng);
+    Eigen::VectorXd dq_a;
+    sys.drivenField(s, x, v, dq_a);
+    sys.couplingMaps(s, sys.fullFromDriven(s, x));
+    const Eigen::VectorXd rates = sys.fullRates(sys.stateRates(s, dq_a));
+    angularCoupling(model, s.ws, sys.fullFromDriven(s, x));
+    EXPECT_LT(baseAngularVelocity(s.ws, rates).norm(), 1e-12 * std::max(1.0, rates.norm()));
+    // The arm still nulls part of the reaction itself: the wheels take less angular momentum
+    // than they would if the arm moved with v unchanged ("only").
+    Eigen::VectorXd arm = Eigen::VectorXd::Zero(model.numJoints());
+    for (int i = 0; i < sys.numDriven(); ++i) arm(sys.driven()[i]) = v(i);
+    const double only = (s.ws.Hbar * arm).norm();
+    Eigen::VectorXd arm_a = Eigen::VectorXd::Zero(model.numJoints());
+    for (int i = 0; i < sys.numDriven(); ++i) arm_a(sys.driven()[i]) = dq_a(i);
+    wheel_share_sum += (s.ws.Hbar * arm_a).norm() / only;
+  }
+  EXPECT_LT(wheel_share_sum / 20.0, 0.5);
+}
+
+}  // namespace
+}  // namespace rnsplan
