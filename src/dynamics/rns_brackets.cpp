@@ -101,28 +101,31 @@ void angularCouplingDerivatives(const RobotModel& model, Workspace& ws, const Ei
                                 model.name() + "\" has " + std::to_string(n) + " moving joints");
   angularCoupling(model, ws, q);
   dHbar.resize(n);
-  for (Matrix3Xd& d : dHbar) d.setZero(3, n);
   const Eigen::Vector3d& c = ws.com;
   // Hbar_j = n_O(h_j) - c x f(h_j) with h_j = [f; n_O] = composite_{j+1} S_j (ws.Hbm.col(j)).
-  // d h_j / d q_k is
+  // The CoM moves with every joint: d c / d q_k = (linear momentum of subtree k+1 under S_k) /
+  // mass = f(ws.Hbm.col(k)) / mass, which gives d Hbar_j / d q_k a term -dc_k x f(h_j) for every
+  // pair (k, j). d h_j / d q_k itself is
   //   crf(S_k) h_j                                           k = j or k an ancestor of j (all of
   //                                                          subtree j+1 and S_j move with S_k);
   //   crf(S_k) (I_{k+1} S_j) - I_{k+1} crm(S_k) S_j          j an ancestor of k (only the subtree
   //                                                          k+1, inertia I_{k+1}, moves);
-  //   0                                                      otherwise;
+  //   0                                                      otherwise (disjoint branches);
   // from d I / d q_k = crf(S_k) I - I crm(S_k) for a moving body (Featherstone 2008, eq. 2.65).
-  // d c / d q_k = (linear momentum of subtree k+1 under S_k) / mass = f(ws.Hbm.col(k)) / mass.
-  auto accumulate = [&](int k, int j, const Vector6d& dh) {
+  for (int k = 0; k < n; ++k) {
     const Eigen::Vector3d dc = ws.mass > 0.0 ? Eigen::Vector3d(ws.Hbm.col(k).head<3>() / ws.mass)
                                              : Eigen::Vector3d::Zero();
-    dHbar[k].col(j) = dh.tail<3>() - dc.cross(Eigen::Vector3d(ws.Hbm.col(j).head<3>())) -
-                      c.cross(Eigen::Vector3d(dh.head<3>()));
+    dHbar[k].resize(3, n);
+    for (int j = 0; j < n; ++j) dHbar[k].col(j) = -dc.cross(Eigen::Vector3d(ws.Hbm.col(j).head<3>()));
+  }
+  const auto add = [&](int k, int j, const Vector6d& dh) {
+    dHbar[k].col(j) += dh.tail<3>() - c.cross(Eigen::Vector3d(dh.head<3>()));
   };
   for (int j = 0; j < n; ++j) {
     const Vector6d h_j = ws.Hbm.col(j);
     for (int body = j + 1; body > 0; body = model.body(body).parent) {
       const int k = body - 1;
-      accumulate(k, j, crossForce(Vector6d(ws.S.col(k)), h_j));
+      add(k, j, crossForce(Vector6d(ws.S.col(k)), h_j));
     }
   }
   for (int k = 0; k < n; ++k) {
@@ -131,7 +134,7 @@ void angularCouplingDerivatives(const RobotModel& model, Workspace& ws, const Ei
     for (int body = model.body(k + 1).parent; body > 0; body = model.body(body).parent) {
       const int j = body - 1;
       const Vector6d S_j = ws.S.col(j);
-      accumulate(k, j, crossForce(S_k, I_k * S_j) - I_k * crossMotion(S_k, S_j));
+      add(k, j, crossForce(S_k, I_k * S_j) - I_k * crossMotion(S_k, S_j));
     }
   }
 }
