@@ -154,6 +154,22 @@ RandomRobot randomRobot(std::uint32_t seed, const RandomRobotSpec& spec) {
   return robot;
 }
 
+std::string symmetricRotorsUrdf() {
+  std::string xml =
+      "<robot name=\"rotors\"><link name=\"base\"><inertial><mass value=\"100\"/><inertia ixx=\"20\" ixy=\"1\" "
+      "ixz=\"0.5\" iyy=\"25\" iyz=\"-0.3\" izz=\"30\"/></inertial><collision><geometry><box size=\"1 1 1\"/>"
+      "</geometry></collision></link>";
+  const char* rpy[] = {"0 0 0", "1.5707963 0 0", "0 1.5707963 0", "0.6 0.3 0", "-0.4 1.1 0.2"};
+  for (int k = 0; k < 5; ++k) {
+    const std::string i = std::to_string(k);
+    xml += "<link name=\"r" + i + "\"><inertial><mass value=\"2\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" "
+           "iyy=\"0.01\" iyz=\"0\" izz=\"0.02\"/></inertial></link><joint name=\"w" + i +
+           "\" type=\"continuous\"><parent link=\"base\"/><child link=\"r" + i + "\"/><origin xyz=\"0." + i +
+           " -0.2 0.3\" rpy=\"" + rpy[k] + "\"/><axis xyz=\"0 0 1\"/><limit effort=\"1\" velocity=\"10\"/></joint>";
+  }
+  return xml + "</robot>";
+}
+
 std::string shippedRobotPath(const std::string& name) {
   return std::string(RNSPLAN_SOURCE_DIR) + "/robots/" + name + "/" + name + ".urdf";
 }

@@ -56,6 +56,11 @@ std::string shippedRobotPath(const std::string& name);
 // parallel). A file that exists but fails to load throws, so a broken robot fails the test.
 std::optional<RobotModel> loadShippedRobot(const std::string& name);
 
+// A 100 kg box base with five axisymmetric rotors "w0".."w4" (continuous joints through their
+// CoMs, along their symmetry axes, in five different directions, no limits): turning a rotor
+// moves no mass, so Hbar is constant and the 2-D RNS is integrable.
+std::string symmetricRotorsUrdf();
+
 // The four robots the project ships.
 inline const std::vector<std::string>& shippedRobotNames() {
   static const std::vector<std::string> names{"planar3", "ets7", "servicer7", "dual7"};

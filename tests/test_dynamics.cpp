@@ -2,8 +2,11 @@
 // (fixed seeds) and on the four shipped robots: CRBA against RNEA, momentum and kinetic energy
 // against finite-difference link velocities, Jw against a simulated base rotation, the RNS,
 // conservation laws of the simulation, CoM-fixed base placement, the GJM against a
-// finite-difference zero-momentum motion, frame invariance, fixed-joint merging, and a planar
-// two-body case against its closed form.
+// finite-difference zero-momentum motion, frame invariance, fixed-joint merging, a planar
+// two-body case against its closed form; the RNS brackets: dHbar/dq and the brackets of the
+// projector fields against finite differences, the across part against the pointwise identity
+// Hbar [X, Y] = DHbar[Y] X - DHbar[X] Y, a joint loop's displacement against eps^2 [X, Y], and
+// the bracket rank of planar and integrable (symmetric-rotor) cases.
 //
 // Independence: "finite-difference" velocities come from forwardKinematics poses only (body
 // positions and orientations at perturbed q and base pose), never from the motion subspaces S,
@@ -13,11 +16,13 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <Eigen/QR>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 
 #include "dynamics/crba.hpp"
 #include "dynamics/free_floating.hpp"
@@ -25,6 +30,7 @@
 #include "dynamics/kinematics.hpp"
 #include "dynamics/rnea.hpp"
 #include "dynamics/rns.hpp"
+#include "dynamics/rns_brackets.hpp"
 #include "model/urdf_loader.hpp"
 #include "random_robot.hpp"
 
@@ -601,6 +607,154 @@ TEST_P(DynamicsOnRobot, QuantitiesAreInvariantUnderAChangeOfBaseFrame) {
   }
 }
 
+// ---- Lie brackets of the RNS (dynamics/rns_brackets.hpp) ----------------------------------------
+
+// The projector onto ker Hbar_J of the joint subset J at q, by a second algorithm (Eigen's
+// complete orthogonal decomposition, not the SVD the library uses).
+MatrixXd subsetProjector(const RobotModel& m, Workspace& ws, const VectorXd& q, const std::vector<int>& joints) {
+  angularCoupling(m, ws, q);
+  MatrixXd H(3, joints.size());
+  for (std::size_t a = 0; a < joints.size(); ++a) H.col(a) = ws.Hbar.col(joints[a]);
+  const MatrixXd pinv = Eigen::CompleteOrthogonalDecomposition<MatrixXd>(H).pseudoInverse();
+  return MatrixXd::Identity(H.cols(), H.cols()) - pinv * H;
+}
+
+// All joints, and all but the first (fixed at its value): the planner's driven subsets.
+std::vector<std::vector<int>> jointSubsets(int n) {
+  std::vector<int> all(n);
+  for (int j = 0; j < n; ++j) all[j] = j;
+  return {all, std::vector<int>(all.begin() + 1, all.end())};
+}
+
+TEST_P(DynamicsOnRobot, CouplingDerivativesMatchFiniteDifferences) {
+  Workspace ws(model());
+  std::vector<Matrix3Xd> dHbar;
+  for (int trial = 0; trial < 3; ++trial) {
+    const VectorXd q = randomConfiguration(model(), rng_);
+    angularCouplingDerivatives(model(), ws, q, dHbar);
+    ASSERT_EQ(static_cast<int>(dHbar.size()), n());
+    const double scale = ws.Hbar.cwiseAbs().maxCoeff();
+    for (int k = 0; k < n(); ++k) {
+      const MatrixXd fd = fivePointDerivative(
+          [&](double t) { return MatrixXd(angularCoupling(model(), ws, q + t * VectorXd::Unit(n(), k))); }, kStencilStep);
+      // Five-point stencil ~1e-12 relative (see kStencilStep) of the coupling's size; 1e-9 leaves
+      // the margin the other stencil checks here use for the long random chains (prismatic joints
+      // make the derivative per metre, at the same relative precision).
+      EXPECT_LE((fd - dHbar[k]).cwiseAbs().maxCoeff(), 1e-9 * (scale + fd.cwiseAbs().maxCoeff()))
+          << "joint " << k << "\nfd\n" << fd << "\nanalytic\n" << dHbar[k];
+    }
+  }
+}
+
+// Brackets of the projector fields X_a = P_J(q') N_a against brackets built from finite
+// differences of the fields (P_J from the complete orthogonal decomposition); the part across D
+// against the pointwise identity Hbar [X, Y] = DHbar[Y] X - DHbar[X] Y with DHbar by finite
+// differences (independent of dP and of the field extension). And the rank: every robot here is
+// generic (random axes and inertias, or 3-D arms), so D + brackets span as much as the count
+// allows, r + min(r_H, r(r-1)/2), and sigma_b > 0 exactly when that is all of R^m.
+TEST_P(DynamicsOnRobot, RnsBracketsMatchFiniteDifferenceBrackets) {
+  Workspace ws(model());
+  for (const std::vector<int>& joints : jointSubsets(n())) {
+    const int m = static_cast<int>(joints.size());
+    for (int trial = 0; trial < 2; ++trial) {
+      const VectorXd q = randomConfiguration(model(), rng_);
+      const BracketAnalysis an = analyzeBrackets(model(), ws, q, joints);
+      const int r = an.rns_dimension, r_H = m - r, pairs = r * (r - 1) / 2;
+      ASSERT_EQ(an.basis.rows(), m);
+      ASSERT_EQ(an.basis.cols(), r);
+      const MatrixXd br = rnsBrackets(model(), ws, q, joints, an.basis);
+      ASSERT_EQ(br.cols(), pairs);
+      const MatrixXd P = subsetProjector(model(), ws, q, joints);
+      // DX[a].col(k) = d (P_J N_a) / d q_{J_k}; DH[k] = d Hbar_J / d q_{J_k}.
+      std::vector<MatrixXd> DX(r, MatrixXd(m, m)), DH(m);
+      for (int k = 0; k < m; ++k) {
+        const VectorXd e = VectorXd::Unit(n(), joints[k]);
+        const MatrixXd dP =
+            fivePointDerivative([&](double t) { return subsetProjector(model(), ws, q + t * e, joints); }, kStencilStep);
+        for (int a = 0; a < r; ++a) DX[a].col(k) = dP * an.basis.col(a);
+        DH[k] = fivePointDerivative(
+            [&](double t) {
+              angularCoupling(model(), ws, q + t * e);
+              MatrixXd H(3, m);
+              for (int a = 0; a < m; ++a) H.col(a) = ws.Hbar.col(joints[a]);
+              return H;
+            },
+            kStencilStep);
+      }
+      angularCoupling(model(), ws, q);
+      MatrixXd H(3, m);
+      for (int a = 0; a < m; ++a) H.col(a) = ws.Hbar.col(joints[a]);
+      const MatrixXd pinv = Eigen::CompleteOrthogonalDecomposition<MatrixXd>(H).pseudoInverse();
+      int col = 0;
+      for (int a = 0; a < r; ++a) {
+        for (int b = a + 1; b < r; ++b, ++col) {
+          const VectorXd fd = DX[b] * an.basis.col(a) - DX[a] * an.basis.col(b);
+          MatrixXd DH_a = MatrixXd::Zero(3, m), DH_b = MatrixXd::Zero(3, m);
+          for (int k = 0; k < m; ++k) {
+            DH_a += an.basis(k, a) * DH[k];
+            DH_b += an.basis(k, b) * DH[k];
+          }
+          const VectorXd across = pinv * (DH_b * an.basis.col(a) - DH_a * an.basis.col(b));
+          // The stencil's ~1e-12 relative error of P and Hbar, amplified by the conditioning
+          // of Hbar_J (dP ~ dHbar / sigma_min): 1e-7 of the brackets' size covers the random
+          // configurations' cond(Hbar_J) of up to ~1e3 with margin.
+          const double size = br.cwiseAbs().maxCoeff() + fd.cwiseAbs().maxCoeff();
+          EXPECT_LE((br.col(col) - fd).cwiseAbs().maxCoeff(), 1e-7 * size) << "pair " << a << "," << b;
+          EXPECT_LE((an.across.col(col) - across).cwiseAbs().maxCoeff(), 1e-7 * size) << "pair " << a << "," << b;
+        }
+      }
+      const int generic_span = r + std::min(r_H, pairs);
+      EXPECT_EQ(an.span_rank, generic_span) << "m " << m << ", RNS dimension " << r;
+      if (generic_span == m && r_H > 0) {
+        EXPECT_GT(an.sigma_b, 0.0);
+      }
+      if (generic_span < m) {
+        EXPECT_EQ(an.sigma_b, 0.0);
+      }
+    }
+  }
+}
+
+// The physical meaning of a bracket (PHYSICS.md sec. 3): the joint loop eps X_a, eps X_b,
+// -eps X_a, -eps X_b (each leg one unit of time along dq = X(q), integrated with RK4, so the
+// attitude is held throughout) ends at q + eps^2 [X_a, X_b] + O(eps^3). The ratio
+// L(eps) = displacement / eps^2 converges to the bracket at first order in eps.
+TEST_P(DynamicsOnRobot, RnsLoopDisplacesByTheBracket) {
+  Workspace ws(model());
+  std::vector<int> joints(n());
+  for (int j = 0; j < n(); ++j) joints[j] = j;
+  const VectorXd q0 = randomConfiguration(model(), rng_);
+  const BracketAnalysis an = analyzeBrackets(model(), ws, q0, joints);
+  if (an.rns_dimension < 2) GTEST_SKIP() << "RNS dimension " << an.rns_dimension << ": no pair of fields";
+  const VectorXd bracket = rnsBrackets(model(), ws, q0, joints, an.basis).col(0);
+  const auto loop = [&](double eps) {
+    VectorXd q = q0;
+    const int steps = 20;
+    const double h = 1.0 / steps;
+    for (const auto& [a, sign] : {std::pair{0, 1.0}, {1, 1.0}, {0, -1.0}, {1, -1.0}}) {
+      const VectorXd v = sign * eps * an.basis.col(a);
+      const auto field = [&](const VectorXd& x) -> VectorXd { return subsetProjector(model(), ws, x, joints) * v; };
+      for (int s = 0; s < steps; ++s) {
+        const VectorXd k1 = field(q), k2 = field(q + 0.5 * h * k1), k3 = field(q + 0.5 * h * k2),
+                       k4 = field(q + h * k3);
+        q += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      }
+    }
+    return VectorXd((q - q0) / (eps * eps));
+  };
+  // L(eps) = [X, Y] + eps T3 + eps^2 T4 + ...: the error halves with eps, and the Richardson
+  // combination 2 L(eps/2) - L(eps) removes the first-order term (T3 can be large against a
+  // small bracket: a heavy base makes the brackets small). RK4 error (eps/20)^5 per step and
+  // rounding ~1e-16 / eps^2 ~ 1e-11 are far below both.
+  const double eps = 4e-3;
+  const VectorXd L1 = loop(eps), L2 = loop(0.5 * eps);
+  const double e1 = (L1 - bracket).norm(), e2 = (L2 - bracket).norm();
+  EXPECT_LE(e2, 0.6 * e1 + 1e-9 * bracket.norm()) << "errors " << e1 << ", " << e2;
+  EXPECT_LE((2.0 * L2 - L1 - bracket).norm(), 0.01 * bracket.norm())
+      << "errors " << e1 << ", " << e2 << "; bracket " << bracket.transpose();
+  EXPECT_GT(bracket.norm(), 0.0);
+}
+
 INSTANTIATE_TEST_SUITE_P(RandomTrees, DynamicsOnRobot,
                          ::testing::Values("random1", "random2", "random3", "random4", "random5"));
 INSTANTIATE_TEST_SUITE_P(ShippedRobots, DynamicsOnRobot, ::testing::ValuesIn(test::shippedRobotNames()));
@@ -827,6 +981,64 @@ TEST(Dynamics, FixedJointMergeGivesTheSameDynamicsAsAHandMergedUrdf) {
     const Matrix6Xd Ja = generalizedJacobian(ma, wa, q, fa), Jb = generalizedJacobian(mb, wb, q, fb);
     EXPECT_LE((Ja - Jb).cwiseAbs().maxCoeff(), 1e-12 * Ja.cwiseAbs().maxCoeff());
   }
+}
+
+
+// ---- bracket rank of hand-made and planar cases -----------------------------------------------------
+
+// planar3 (rank-1 coupling about z, RNS dimension 2 in R^3): one bracket, and it points across D
+// (the planar "falling cat": a joint loop held in the RNS ends off its starting leaf), so the RNS
+// is bracket-generating. With arm_j3 fixed, base + two links has a 1-D RNS in R^2: a line field
+// is always integrable, so the reachable set is a curve (span 1 of 2).
+TEST(Brackets, PlanarThreeLinkSpansAndTwoLinkIsALeaf) {
+  RNSPLAN_LOAD_SHIPPED_OR_SKIP(model, "planar3");
+  Workspace ws(*model);
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 4; ++trial) {
+    const VectorXd q = trial == 0 ? VectorXd::Zero(3) : randomConfiguration(*model, rng);
+    const BracketAnalysis three = analyzeBrackets(*model, ws, q, {0, 1, 2});
+    EXPECT_EQ(three.rns_dimension, 2);
+    EXPECT_EQ(three.span_rank, 3) << "q " << q.transpose();
+    EXPECT_GT(three.sigma_b, 0.0);
+    const BracketAnalysis two = analyzeBrackets(*model, ws, q, {0, 1});
+    EXPECT_EQ(two.rns_dimension, 1);
+    EXPECT_EQ(two.span_rank, 1);
+    EXPECT_EQ(two.sigma_b, 0.0);
+    EXPECT_EQ(two.across.cols(), 0);
+  }
+}
+
+// A base with five axisymmetric rotors (test::symmetricRotorsUrdf): turning a rotor moves no mass
+// and changes no inertia, so Hbar is constant (columns I_axial a_k), dHbar = 0 and the 2-D RNS is
+// integrable (its leaves are planes):
+// brackets zero, span_rank 2 of 5, sigma_b = 0. Wheels alone cannot reach off that leaf.
+TEST(Brackets, SymmetricRotorsGiveAnIntegrableRns) {
+  const RobotModel m = loadUrdfString(test::symmetricRotorsUrdf(), "rotors.urdf");
+  Workspace ws(m);
+  std::mt19937 rng(5);
+  std::vector<Matrix3Xd> dHbar;
+  for (int trial = 0; trial < 3; ++trial) {
+    const VectorXd q = randomConfiguration(m, rng);
+    angularCouplingDerivatives(m, ws, q, dHbar);
+    // Exactly zero in exact arithmetic; rounding of products of O(1) numbers.
+    for (const Matrix3Xd& d : dHbar) EXPECT_LE(d.cwiseAbs().maxCoeff(), 1e-15);
+    const BracketAnalysis an = analyzeBrackets(m, ws, q, {0, 1, 2, 3, 4});
+    EXPECT_EQ(an.rns_dimension, 2);
+    EXPECT_EQ(an.span_rank, 2);
+    EXPECT_EQ(an.sigma_b, 0.0);
+  }
+}
+
+TEST(Brackets, NoCouplingMeansNothingToCrossAndBadJointsThrow) {
+  RNSPLAN_LOAD_SHIPPED_OR_SKIP(model, "planar3");
+  Workspace ws(*model);
+  const VectorXd q = VectorXd::Zero(3);
+  const BracketAnalysis none = analyzeBrackets(*model, ws, q, {});
+  EXPECT_EQ(none.n, 0);
+  EXPECT_EQ(none.span_rank, 0);
+  EXPECT_THROW(analyzeBrackets(*model, ws, q, {0, 0}), std::invalid_argument);
+  EXPECT_THROW(analyzeBrackets(*model, ws, q, {3}), std::invalid_argument);
+  EXPECT_THROW(rnsBrackets(*model, ws, q, {0, 1, 2}, MatrixXd::Identity(2, 2)), std::invalid_argument);
 }
 
 }  // namespace
