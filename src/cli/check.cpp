@@ -1,4 +1,6 @@
-// `rnsplan check MISSION.json`: validates mission, URDF and start state, prints a summary.
+// `rnsplan check MISSION.json`: validates mission, URDF and start state, prints a summary: the
+// RNS and its brackets (PHYSICS.md sec. 3: reachability comes from the bracket rank, not from
+// the RNS dimension), wheels, obstacles, tasks, notes and warnings.
 #include <Eigen/SVD>
 #include <cmath>
 #include <cstdio>
@@ -6,8 +8,10 @@
 #include <variant>
 
 #include "cli/commands.hpp"
+#include "cli/robot_facts.hpp"
 #include "collision/collision_query.hpp"
 #include "dynamics/rns.hpp"
+#include "dynamics/rns_brackets.hpp"
 #include "mission/mission.hpp"
 #include "planners/mission_planner.hpp"
 
@@ -27,6 +31,7 @@ int runCheck(const CheckOptions& opt) {
   checkGoalsReachable(mission, scene);
   const RobotModel& model = *scene.model;
   std::vector<std::string> warnings = model.warnings();
+  std::vector<std::string> notes;
 
   Workspace ws(model);
   angularCoupling(model, ws, scene.q_start);
@@ -42,6 +47,12 @@ int runCheck(const CheckOptions& opt) {
   std::printf("RNS at start dimension %d (driven coupling singular values", rns_dim);
   for (Eigen::Index i = 0; i < sv.size(); ++i) std::printf(" %.4g", sv(i));
   std::printf(" kg m^2)\n");
+  // The distribution the planner moves in: ker of the coupling of all its state joints (driven
+  // and compensating; the compensating rates are one choice inside that kernel).
+  const BracketAnalysis brackets = analyzeBrackets(model, ws, scene.q_start, sys.stateJoints());
+  const bool brackets_span = brackets.span_rank == brackets.n;
+  std::printf("RNS reach    %s (driven and compensating joints)\n",
+              bracketSpanText(brackets.span_rank, brackets.n, brackets.sigma_b).c_str());
   if (sv.size() == 3 && sv(2) < kNearSingularRatio * sv(0)) {
     char ratio[32];
     std::snprintf(ratio, sizeof ratio, "%.3g", sv(2) / sv(0));
@@ -86,10 +97,18 @@ int runCheck(const CheckOptions& opt) {
                          " directions (a singular pose, or a structure such as a planar arm's that never spans "
                          "them; then the goal must lie on what the arm reaches)");
     if (dim > rns_dim)
-      warnings.push_back("task \"" + task.name + "\": goal dimension " + std::to_string(dim) +
-                         " exceeds the RNS dimension " + std::to_string(rns_dim) + " at the start" +
-                         (mission.reaction.wheels == WheelMode::Off ? " with wheels off" : ""));
+      notes.push_back("task \"" + task.name + "\": goal dimension " + std::to_string(dim) + " exceeds the RNS dimension " +
+                      std::to_string(rns_dim) + " at the start" +
+                      (mission.reaction.wheels == WheelMode::Off ? " with wheels off" : "") +
+                      ": the goal cannot be tracked directly, the path will need joint loops (costly: area ~ "
+                      "distance / sigma_b)");
+    if (!brackets_span)
+      warnings.push_back("task \"" + task.name + "\": the RNS and its first brackets span only " +
+                         std::to_string(brackets.span_rank) + " of " + std::to_string(brackets.n) +
+                         " joint directions at the start: reactionless motion stays on a leaf, and a goal off the "
+                         "reachable leaf cannot be reached without disturbing the attitude");
   }
+  for (const std::string& note : notes) std::printf("note: %s\n", note.c_str());
   for (const std::string& w : warnings) std::printf("warning: %s\n", w.c_str());
   std::printf("valid\n");
   return kExitOk;
@@ -103,8 +122,9 @@ void setupCheck(CLI::App& app, int& exit_code) {
       "check",
       "Validate a mission without planning: the file format, the URDF, names and limits, wheels,\n"
       "the start state (inside limits, collision-free with the padding) and that every goal is\n"
-      "reachable in principle. Prints the robot, its RNS dimension, wheels, obstacles, tasks and\n"
-      "warnings. Exit: 0 valid; 2 invalid (one message naming the file, the place and the fix).");
+      "reachable in principle. Prints the robot, its RNS dimension and bracket rank (sigma_b),\n"
+      "wheels, obstacles, tasks, notes and warnings.\n"
+      "Exit: 0 valid; 2 invalid (one message naming the file, the place and the fix).");
   sub->add_option("mission", opt->mission, "mission file (JSON, format 1)")->required();
   sub->callback([opt, &exit_code] { exit_code = runCheck(*opt); });
 }

@@ -52,12 +52,15 @@ void setupInspect(CLI::App& app, int& exit_code) {
   CLI::App* sub = app.add_subcommand(
       "inspect",
       "Print model facts at a configuration: mass, CoM (base frame), joint order, the 3 x n angular\n"
-      "coupling matrix Hbar, its rank and singular values, the Reaction Null-Space basis and\n"
-      "conditioning. Joint order is the order of every vector and matrix row rnsplan prints.");
+      "coupling matrix Hbar, its rank and singular values, the Reaction Null-Space basis, the rank\n"
+      "of the RNS and its Lie brackets (every joint moving) with sigma_b, and conditioning.\n"
+      "Joint order is the order of every vector and matrix row rnsplan prints.");
   sub->add_option("input", opt->input, "robot URDF file, or a mission file (its robot at its start state)")->required();
   sub->add_option("--q", opt->q,
                   "configuration as joint=value,... (rad or m; unnamed joints are 0, or the mission's start)");
-  sub->add_flag("--json", opt->json, "print JSON (joints, mass, com, coupling, rank, rns_dimension, rns_basis, ...)");
+  sub->add_flag("--json", opt->json,
+                "print JSON (joints, mass, com, coupling, rank, rns_dimension, rns_basis, bracket_span_rank,\n"
+                "bracket_sigma (rad/rad^2, null when nothing lies across the RNS), ...)");
   sub->add_flag("--strict", opt->strict, "refuse inertias that violate the triangle inequality instead of warning");
   sub->callback([opt, &exit_code] { exit_code = runInspect(*opt); });
 }

@@ -8,6 +8,7 @@
 
 #include "dynamics/crba.hpp"
 #include "dynamics/rns.hpp"
+#include "dynamics/rns_brackets.hpp"
 #include "model/errors.hpp"
 
 namespace rnsplan::cli {
@@ -72,6 +73,11 @@ nlohmann::json robotFacts(const RobotModel& model, const Eigen::VectorXd& q) {
   j["rank"] = ws.coupling_rank;
   j["rns_dimension"] = n - ws.coupling_rank;
   j["rns_basis"] = rows(rnsBasis(model, ws, q));
+  std::vector<int> all(n);
+  for (int k = 0; k < n; ++k) all[k] = k;
+  const BracketAnalysis brackets = analyzeBrackets(model, ws, q, all);
+  j["bracket_span_rank"] = brackets.span_rank;
+  j["bracket_sigma"] = brackets.sigma_b;  // +inf (nothing across the RNS) is written as null
   const Eigen::Index k = std::min(3, n);
   const double smin = k > 0 ? ws.coupling_singular_values(k - 1) : 0.0;
   j["coupling_sigma_min"] = smin;
@@ -102,11 +108,25 @@ std::string robotFactsText(const nlohmann::json& f) {
   os << "coupling     rank " << f["rank"].get<int>() << ", singular values";
   for (double s : f["coupling_singular_values"].get<std::vector<double>>()) os << " " << s;
   os << " kg m^2\n";
-  os << "RNS          dimension " << f["rns_dimension"].get<int>() << "\n";
+  const double sigma_b = f["bracket_sigma"].is_null() ? INFINITY : f["bracket_sigma"].get<double>();
+  os << "RNS          dimension " << f["rns_dimension"].get<int>() << ", "
+     << bracketSpanText(f["bracket_span_rank"].get<int>(), f["dof"].get<int>(), sigma_b) << "\n";
   os << "conditioning Hbar sigma_min " << f["coupling_sigma_min"].get<double>() << ", cond(Hbar) "
      << f["coupling_condition"].get<double>() << ", cond(H) " << f["inertia_condition"].get<double>()
      << ", cond(Hw) " << f["system_inertia_condition"].get<double>() << "\n";
   for (const auto& w : f["warnings"]) os << "warning: " << w.get<std::string>() << "\n";
+  return os.str();
+}
+
+std::string bracketSpanText(int span_rank, int joints, double sigma_b) {
+  std::ostringstream os;
+  os << std::setprecision(3) << "brackets span " << span_rank << " of " << joints;
+  if (!std::isfinite(sigma_b))
+    os << " (nothing across the RNS: every joint direction is reactionless)";
+  else if (span_rank < joints)
+    os << ", sigma_b = 0 (the RNS and its first brackets leave directions unreachable)";
+  else
+    os << ", sigma_b = " << sigma_b << " rad/rad^2";
   return os.str();
 }
 
