@@ -1,7 +1,9 @@
-// `rnsplan check MISSION.json`: validates mission, URDF and start state, prints a summary: the
-// RNS and its brackets (PHYSICS.md sec. 3: reachability comes from the bracket rank, not from
-// the RNS dimension), wheels, obstacles, tasks, notes and warnings.
+// `rnsplan check MISSION.json`: validates mission, URDF and start state, prints a summary: joint
+// roles (driven, compensating, wheels; undeclared rotors), the RNS and its brackets (PHYSICS.md
+// sec. 3: reachability comes from the bracket rank, not from the RNS dimension), wheels,
+// obstacles, tasks, notes and warnings.
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -25,6 +27,22 @@ struct CheckOptions {
   std::string mission;
 };
 
+std::string jointList(const RobotModel& model, const std::vector<int>& joints) {
+  std::string out;
+  for (int j : joints) out += (out.empty() ? "" : " ") + model.jointName(j);
+  return out.empty() ? "none" : out;
+}
+
+// What the wheels do in each mode (mission_planner.hpp: taskSystem, planMission).
+const char* wheelRole(WheelMode mode) {
+  switch (mode) {
+    case WheelMode::Off: return "held still";
+    case WheelMode::Assist: return "compensate when the arm's own RNS fails";
+    case WheelMode::Only: return "compensate";
+  }
+  return "";
+}
+
 int runCheck(const CheckOptions& opt) {
   const Mission mission = parseMissionFile(opt.mission);
   const MissionScene scene = loadMissionScene(mission);
@@ -44,6 +62,8 @@ int runCheck(const CheckOptions& opt) {
   if (mission.description) std::printf("             %s\n", mission.description->c_str());
   std::printf("robot        %s: %d moving joints (%zu driven), mass %.2f kg\n", model.name().c_str(),
               model.numJoints(), static_cast<std::size_t>(sys.numDriven()), ws.mass);
+  std::printf("driven       %s\n", jointList(model, sys.driven()).c_str());
+  std::printf("compensating %s\n", jointList(model, sys.compensating()).c_str());
   std::printf("RNS at start dimension %d (driven coupling singular values", rns_dim);
   for (Eigen::Index i = 0; i < sv.size(); ++i) std::printf(" %.4g", sv(i));
   std::printf(" kg m^2)\n");
@@ -70,7 +90,16 @@ int runCheck(const CheckOptions& opt) {
     std::printf("%s: %.3g N m s at %.0f rad/s, %.3g N m; ", model.jointName(j).c_str(), I * b.velocity_limit,
                 b.velocity_limit, b.effort_limit);
   }
-  if (!scene.wheels.empty()) std::printf("mode %s\n", toString(mission.reaction.wheels));
+  if (!scene.wheels.empty())
+    std::printf("mode %s (%s)\n", toString(mission.reaction.wheels), wheelRole(mission.reaction.wheels));
+  std::vector<std::string> undeclared;
+  for (int j = 0; j < model.numJoints(); ++j)
+    if (model.isWheelCandidate(j) && std::find(scene.wheels.begin(), scene.wheels.end(), j) == scene.wheels.end())
+      undeclared.push_back(model.jointName(j));
+  if (!undeclared.empty())
+    warnings.push_back("continuous joints on the base not declared as reaction wheels: " + joinNames(undeclared) +
+                       "; they will be moved as arm joints (a declared wheel is held still with reaction.wheels "
+                       "off and compensates with assist or only) - list them in robot.reaction_wheels");
   if (!scene.compensators.empty())
     std::printf("compensators %zu joints, cond(Hbar_c) %.3g at the start\n", scene.compensators.size(),
                 scene.compensator_condition);
@@ -122,8 +151,8 @@ void setupCheck(CLI::App& app, int& exit_code) {
       "check",
       "Validate a mission without planning: the file format, the URDF, names and limits, wheels,\n"
       "the start state (inside limits, collision-free with the padding) and that every goal is\n"
-      "reachable in principle. Prints the robot, its RNS dimension and bracket rank (sigma_b),\n"
-      "wheels, obstacles, tasks, notes and warnings.\n"
+      "reachable in principle. Prints the robot, which joints are driven and which compensate, its\n"
+      "RNS dimension and bracket rank (sigma_b), wheels, obstacles, tasks, notes and warnings.\n"
       "Exit: 0 valid; 2 invalid (one message naming the file, the place and the fix).");
   sub->add_option("mission", opt->mission, "mission file (JSON, format 1)")->required();
   sub->callback([opt, &exit_code] { exit_code = runCheck(*opt); });

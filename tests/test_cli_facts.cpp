@@ -1,0 +1,161 @@
+// What `rnsplan check` and `rnsplan inspect` report about joint roles and the reach of the RNS,
+// through the CLI binary: undeclared rotors (continuous joints on the base missing from
+// robot.reaction_wheels) are named and driven; the bracket rank is printed and drives the notes
+// and warnings (a goal larger than the RNS needs loops; an integrable RNS confines the robot to a
+// leaf); inspect --json carries bracket_span_rank and bracket_sigma.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "random_robot.hpp"
+
+namespace rnsplan {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSource = RNSPLAN_SOURCE_DIR;
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out;
+};
+
+// A fresh folder per test (removed afterwards) holding the mission variants and the output.
+class CliFacts : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("rnsplan_cli_facts_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  CliResult run(const std::string& args) const {
+    const fs::path out = dir_ / "stdout.txt";
+    const std::string cmd = std::string(RNSPLAN_CLI) + " " + args + " >" + out.string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    std::ifstream in(out);
+    std::stringstream text;
+    text << in.rdbuf();
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
+  }
+
+  std::string write(const std::string& name, const std::string& text) const {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+
+  // A shipped mission with an absolute robot path and the given edits.
+  std::string mission(const std::string& name, const std::function<void(nlohmann::json&)>& edit) const {
+    std::ifstream in(kSource + "/missions/" + name + ".json");
+    nlohmann::json m = nlohmann::json::parse(in);
+    m["robot"]["urdf"] = kSource + "/missions/" + m["robot"]["urdf"].get<std::string>();
+    edit(m);
+    return write(name + ".json", m.dump(2));
+  }
+
+  fs::path dir_;
+};
+
+// The line of `check` that starts with `label` (its label column), or "" when there is none.
+std::string line(const std::string& text, const std::string& label) {
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);)
+    if (l.rfind(label, 0) == 0) return l;
+  return "";
+}
+
+TEST_F(CliFacts, CheckNamesUndeclaredRotorsAndDrivesThem) {
+  // servicer7's rw1..rw3 are continuous joints on the base; without robot.reaction_wheels they
+  // are planned as arm joints.
+  const std::string path = mission("servicer7-reach-handle", [](nlohmann::json& m) { m["robot"].erase("reaction_wheels"); });
+  const CliResult r = run("check " + path);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("warning: continuous joints on the base not declared as reaction wheels: rw1, rw2, rw3;"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("list them in robot.reaction_wheels"), std::string::npos) << r.out;
+  const std::string driven = line(r.out, "driven ");
+  for (const char* j : {"arm_j1", "arm_j7", "rw1", "rw2", "rw3"}) EXPECT_NE(driven.find(j), std::string::npos) << driven;
+  EXPECT_EQ(line(r.out, "compensating "), "compensating none") << r.out;
+}
+
+TEST_F(CliFacts, CheckWithDeclaredWheelsShowsTheirRoleAndNoRotorWarning) {
+  const std::string path = mission("servicer7-reach-handle", [](nlohmann::json&) {});
+  const CliResult r = run("check " + path);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(r.out.find("not declared as reaction wheels"), std::string::npos) << r.out;
+  const std::string driven = line(r.out, "driven ");
+  EXPECT_NE(driven.find("arm_j1"), std::string::npos) << r.out;
+  EXPECT_EQ(driven.find("rw"), std::string::npos) << driven;  // wheels off: held still, not driven
+  EXPECT_NE(line(r.out, "wheels ").find("mode off (held still)"), std::string::npos) << r.out;
+
+  const std::string only = mission("servicer7-wheels-only", [](nlohmann::json&) {});
+  const CliResult w = run("check " + only);
+  ASSERT_EQ(w.exit_code, 0) << w.out;
+  EXPECT_EQ(line(w.out, "compensating "), "compensating rw1 rw2 rw3") << w.out;
+}
+
+TEST_F(CliFacts, CheckNotesThatAGoalLargerThanTheRnsNeedsLoops) {
+  // ETS-VII's 6-DOF arm, wheels off: RNS dimension 3 for a 6-D pose goal. Its RNS is
+  // bracket-generating (PHYSICS.md sec. 3), so this is a note about cost, not a warning.
+  const std::string path = mission("ets7-reach-target", [](nlohmann::json& m) { m["tasks"][0]["goal"]["rpy"] = {0.0, 0.0, 0.0}; });
+  const CliResult r = run("check " + path);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("note: task"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the path will need joint loops"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("exceeds the RNS dimension 3 at the start with wheels off\n"), std::string::npos) << r.out;
+  EXPECT_NE(line(r.out, "RNS reach ").find("brackets span 6 of 6, sigma_b = "), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("stays on a leaf"), std::string::npos) << r.out;
+}
+
+TEST_F(CliFacts, IntegrableRnsIsAWarningAndInspectReportsTheRank) {
+  // Five symmetric rotors on a box: Hbar constant, RNS of dimension 2 integrable (closed form,
+  // see tests/random_robot.hpp), so the first-level brackets span 2 of 5 and sigma_b = 0.
+  const std::string urdf = write("rotors.urdf", test::symmetricRotorsUrdf());
+  nlohmann::json m = {{"rnsplan", 1},
+                      {"name", "rotors"},
+                      {"robot", {{"urdf", urdf}}},
+                      {"start", {{"joints", nlohmann::json::object()}}},
+                      {"environment", nlohmann::json::array()},
+                      {"tasks", {{{"name", "spin"}, {"goal", {{"joints", {{"w0", 1.0}}}}}}}},
+                      {"reaction", {{"wheels", "off"}}}};
+  const CliResult r = run("check " + write("rotors.json", m.dump(2)));
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(line(r.out, "RNS reach ").find("brackets span 2 of 5, sigma_b = 0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("warning: task \"spin\": the RNS and its first brackets span only 2 of 5"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("w0, w1, w2, w3, w4"), std::string::npos) << r.out;  // undeclared rotors
+
+  const CliResult inspect = run("inspect " + urdf + " --json");
+  ASSERT_EQ(inspect.exit_code, 0) << inspect.out;
+  const nlohmann::json facts = nlohmann::json::parse(inspect.out);
+  EXPECT_EQ(facts["rns_dimension"].get<int>(), 2);
+  EXPECT_EQ(facts["bracket_span_rank"].get<int>(), 2);
+  EXPECT_EQ(facts["bracket_sigma"].get<double>(), 0.0);
+}
+
+TEST_F(CliFacts, InspectOfAShippedArmReportsABracketGeneratingRns) {
+  // A 7-DOF arm on a base with three wheels, all joints moving: RNS dimension 7 and 21 brackets
+  // for 3 directions across it; a generic 3-D robot spans them all, with sigma_b > 0.
+  const CliResult r = run("inspect " + kSource + "/robots/servicer7/servicer7.urdf --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json facts = nlohmann::json::parse(r.out);
+  EXPECT_EQ(facts["bracket_span_rank"].get<int>(), facts["dof"].get<int>());
+  EXPECT_GT(facts["bracket_sigma"].get<double>(), 0.0);
+  const CliResult text = run("inspect " + kSource + "/robots/servicer7/servicer7.urdf");
+  EXPECT_NE(text.out.find("RNS          dimension 7, brackets span 10 of 10, sigma_b = "), std::string::npos) << text.out;
+}
+
+}  // namespace
+}  // namespace rnsplan
