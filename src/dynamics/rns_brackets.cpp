@@ -14,9 +14,12 @@ namespace {
 
 // Relative threshold for the rank of the bracket map A. Its entries are bounded by
 // 2 |dHbar| / sigma_min(Hbar_J) for unit fields (the across part is Hbar_J^+ (DHbar[Y] X -
-// DHbar[X] Y)); a structural zero (a planar arm's, an integrable D) comes out at rounding level,
-// ~1e-15 of that bound, genuine brackets of the shipped robots at >= 1e-3 of it.
-constexpr double kBracketRankTolerance = 1e-8;
+// DHbar[X] Y)) and their rounding is ~eps cond(Hbar_J) of that bound: a structural zero (an
+// integrable D such as symmetric rotors') stays below ~1e-13 of it. Genuine brackets are far
+// smaller than the bound when the base is heavy: sigma_b is 5e-7 of it for ets7 and 4e-6 for
+// servicer7 at random configurations (4e-4 .. 5e-2 for the random test trees), so the threshold
+// sits between the two: 50x above the rounding at cond(Hbar_J) = 1e3, 5e4x below ets7.
+constexpr double kBracketRankTolerance = 1e-11;
 
 // The RNS of the moving subset at q and the derivatives of its coupling.
 struct SubsetRns {
