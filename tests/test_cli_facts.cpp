@@ -116,7 +116,7 @@ TEST_F(CliFacts, CheckNotesThatAGoalLargerThanTheRnsNeedsLoops) {
   EXPECT_NE(r.out.find("the path will need joint loops"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("exceeds the RNS dimension 3 at the start with wheels off\n"), std::string::npos) << r.out;
   EXPECT_NE(line(r.out, "RNS reach ").find("brackets span 6 of 6, sigma_b = "), std::string::npos) << r.out;
-  EXPECT_EQ(r.out.find("stays on a leaf"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("reachable leaf"), std::string::npos) << r.out;
 }
 
 TEST_F(CliFacts, IntegrableRnsIsAWarningAndInspectReportsTheRank) {
@@ -133,8 +133,9 @@ TEST_F(CliFacts, IntegrableRnsIsAWarningAndInspectReportsTheRank) {
   const CliResult r = run("check " + write("rotors.json", m.dump(2)));
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(line(r.out, "RNS reach ").find("brackets span 2 of 5, sigma_b = 0"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("warning: task \"spin\": the RNS and its first brackets span only 2 of 5"), std::string::npos)
+  EXPECT_NE(r.out.find("warning: task \"spin\": the RNS and its first-level brackets span only 2 of 5"), std::string::npos)
       << r.out;
+  EXPECT_NE(r.out.find("goals off the reachable leaf cannot be reached"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("w0, w1, w2, w3, w4"), std::string::npos) << r.out;  // undeclared rotors
 
   const CliResult inspect = run("inspect " + urdf + " --json");

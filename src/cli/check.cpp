@@ -132,10 +132,11 @@ int runCheck(const CheckOptions& opt) {
                       ": the goal cannot be tracked directly, the path will need joint loops (costly: area ~ "
                       "distance / sigma_b)");
     if (!brackets_span)
-      warnings.push_back("task \"" + task.name + "\": the RNS and its first brackets span only " +
+      warnings.push_back("task \"" + task.name + "\": the RNS and its first-level brackets span only " +
                          std::to_string(brackets.span_rank) + " of " + std::to_string(brackets.n) +
-                         " joint directions at the start: reactionless motion stays on a leaf, and a goal off the "
-                         "reachable leaf cannot be reached without disturbing the attitude");
+                         " joint directions at the start: where that persists (an integrable RNS) reactionless "
+                         "motion stays on a leaf and goals off the reachable leaf cannot be reached; at an "
+                         "isolated singular pose it ends once the joints move away");
   }
   for (const std::string& note : notes) std::printf("note: %s\n", note.c_str());
   for (const std::string& w : warnings) std::printf("warning: %s\n", w.c_str());

@@ -124,7 +124,7 @@ std::string bracketSpanText(int span_rank, int joints, double sigma_b) {
   if (!std::isfinite(sigma_b))
     os << " (nothing across the RNS: every joint direction is reactionless)";
   else if (span_rank < joints)
-    os << ", sigma_b = 0 (the RNS and its first brackets leave directions unreachable)";
+    os << ", sigma_b = 0 (the first-level brackets do not span here)";
   else
     os << ", sigma_b = " << sigma_b << " rad/rad^2";
   return os.str();
