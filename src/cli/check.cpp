@@ -1,13 +1,19 @@
-// `rnsplan check MISSION.json`: validates mission, URDF and start state, prints a summary.
+// `rnsplan check MISSION.json`: validates mission, URDF and start state, prints a summary: joint
+// roles (driven, compensating, wheels; undeclared rotors), the RNS and its brackets (PHYSICS.md
+// sec. 3: reachability comes from the bracket rank, not from the RNS dimension), wheels,
+// obstacles, tasks, notes and warnings.
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <variant>
 
 #include "cli/commands.hpp"
+#include "cli/robot_facts.hpp"
 #include "collision/collision_query.hpp"
 #include "dynamics/rns.hpp"
+#include "dynamics/rns_brackets.hpp"
 #include "mission/mission.hpp"
 #include "planners/mission_planner.hpp"
 
@@ -21,12 +27,29 @@ struct CheckOptions {
   std::string mission;
 };
 
+std::string jointList(const RobotModel& model, const std::vector<int>& joints) {
+  std::string out;
+  for (int j : joints) out += (out.empty() ? "" : " ") + model.jointName(j);
+  return out.empty() ? "none" : out;
+}
+
+// What the wheels do in each mode (mission_planner.hpp: taskSystem, planMission).
+const char* wheelRole(WheelMode mode) {
+  switch (mode) {
+    case WheelMode::Off: return "held still";
+    case WheelMode::Assist: return "compensate when the arm's own RNS fails";
+    case WheelMode::Only: return "compensate";
+  }
+  return "";
+}
+
 int runCheck(const CheckOptions& opt) {
   const Mission mission = parseMissionFile(opt.mission);
   const MissionScene scene = loadMissionScene(mission);
   checkGoalsReachable(mission, scene);
   const RobotModel& model = *scene.model;
   std::vector<std::string> warnings = model.warnings();
+  std::vector<std::string> notes;
 
   Workspace ws(model);
   angularCoupling(model, ws, scene.q_start);
@@ -39,9 +62,17 @@ int runCheck(const CheckOptions& opt) {
   if (mission.description) std::printf("             %s\n", mission.description->c_str());
   std::printf("robot        %s: %d moving joints (%zu driven), mass %.2f kg\n", model.name().c_str(),
               model.numJoints(), static_cast<std::size_t>(sys.numDriven()), ws.mass);
+  std::printf("driven       %s\n", jointList(model, sys.driven()).c_str());
+  std::printf("compensating %s\n", jointList(model, sys.compensating()).c_str());
   std::printf("RNS at start dimension %d (driven coupling singular values", rns_dim);
   for (Eigen::Index i = 0; i < sv.size(); ++i) std::printf(" %.4g", sv(i));
   std::printf(" kg m^2)\n");
+  // The distribution the planner moves in: ker of the coupling of all its state joints (driven
+  // and compensating; the compensating rates are one choice inside that kernel).
+  const BracketAnalysis brackets = analyzeBrackets(model, ws, scene.q_start, sys.stateJoints());
+  const bool brackets_span = brackets.span_rank == brackets.n;
+  std::printf("RNS reach    %s (driven and compensating joints)\n",
+              bracketSpanText(brackets.span_rank, brackets.n, brackets.sigma_b).c_str());
   if (sv.size() == 3 && sv(2) < kNearSingularRatio * sv(0)) {
     char ratio[32];
     std::snprintf(ratio, sizeof ratio, "%.3g", sv(2) / sv(0));
@@ -59,7 +90,16 @@ int runCheck(const CheckOptions& opt) {
     std::printf("%s: %.3g N m s at %.0f rad/s, %.3g N m; ", model.jointName(j).c_str(), I * b.velocity_limit,
                 b.velocity_limit, b.effort_limit);
   }
-  if (!scene.wheels.empty()) std::printf("mode %s\n", toString(mission.reaction.wheels));
+  if (!scene.wheels.empty())
+    std::printf("mode %s (%s)\n", toString(mission.reaction.wheels), wheelRole(mission.reaction.wheels));
+  std::vector<std::string> undeclared;
+  for (int j = 0; j < model.numJoints(); ++j)
+    if (model.isWheelCandidate(j) && std::find(scene.wheels.begin(), scene.wheels.end(), j) == scene.wheels.end())
+      undeclared.push_back(model.jointName(j));
+  if (!undeclared.empty())
+    warnings.push_back("continuous joints on the base not declared as reaction wheels: " + joinNames(undeclared) +
+                       "; they will be moved as arm joints (a declared wheel is held still with reaction.wheels "
+                       "off and compensates with assist or only) - list them in robot.reaction_wheels");
   if (!scene.compensators.empty())
     std::printf("compensators %zu joints, cond(Hbar_c) %.3g at the start\n", scene.compensators.size(),
                 scene.compensator_condition);
@@ -86,10 +126,19 @@ int runCheck(const CheckOptions& opt) {
                          " directions (a singular pose, or a structure such as a planar arm's that never spans "
                          "them; then the goal must lie on what the arm reaches)");
     if (dim > rns_dim)
-      warnings.push_back("task \"" + task.name + "\": goal dimension " + std::to_string(dim) +
-                         " exceeds the RNS dimension " + std::to_string(rns_dim) + " at the start" +
-                         (mission.reaction.wheels == WheelMode::Off ? " with wheels off" : ""));
+      notes.push_back("task \"" + task.name + "\": goal dimension " + std::to_string(dim) + " exceeds the RNS dimension " +
+                      std::to_string(rns_dim) + " at the start" +
+                      (mission.reaction.wheels == WheelMode::Off ? " with wheels off" : "") +
+                      ": the goal cannot be tracked directly, the path will need joint loops (costly: area ~ "
+                      "distance / sigma_b)");
+    if (!brackets_span)
+      warnings.push_back("task \"" + task.name + "\": the RNS and its first-level brackets span only " +
+                         std::to_string(brackets.span_rank) + " of " + std::to_string(brackets.n) +
+                         " joint directions at the start: where that persists (an integrable RNS) reactionless "
+                         "motion stays on a leaf and goals off the reachable leaf cannot be reached; at an "
+                         "isolated singular pose it ends once the joints move away");
   }
+  for (const std::string& note : notes) std::printf("note: %s\n", note.c_str());
   for (const std::string& w : warnings) std::printf("warning: %s\n", w.c_str());
   std::printf("valid\n");
   return kExitOk;
@@ -103,8 +152,9 @@ void setupCheck(CLI::App& app, int& exit_code) {
       "check",
       "Validate a mission without planning: the file format, the URDF, names and limits, wheels,\n"
       "the start state (inside limits, collision-free with the padding) and that every goal is\n"
-      "reachable in principle. Prints the robot, its RNS dimension, wheels, obstacles, tasks and\n"
-      "warnings. Exit: 0 valid; 2 invalid (one message naming the file, the place and the fix).");
+      "reachable in principle. Prints the robot, which joints are driven and which compensate, its\n"
+      "RNS dimension and bracket rank (sigma_b), wheels, obstacles, tasks, notes and warnings.\n"
+      "Exit: 0 valid; 2 invalid (one message naming the file, the place and the fix).");
   sub->add_option("mission", opt->mission, "mission file (JSON, format 1)")->required();
   sub->callback([opt, &exit_code] { exit_code = runCheck(*opt); });
 }
