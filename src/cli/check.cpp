@@ -37,7 +37,7 @@ std::string jointList(const RobotModel& model, const std::vector<int>& joints) {
 const char* wheelRole(WheelMode mode) {
   switch (mode) {
     case WheelMode::Off: return "held still";
-    case WheelMode::Assist: return "compensate when the arm's own RNS fails";
+    case WheelMode::Assist: return "take the part of the reaction the arm leaves (weighted as expensive)";
     case WheelMode::Only: return "compensate";
   }
   return "";
