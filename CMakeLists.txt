@@ -1,7 +1,7 @@
 # rnsplan: reactionless motion planning for free-floating spacecraft manipulators.
 # Targets: rnsplan::core (library: src/ layers 1-3 and planners/), rnsplan (CLI, src/cli/),
-# rnsplan_tests (GoogleTest, tests/), rnsplan_bench (Google Benchmark, bench/), fuzz_* (libFuzzer,
-# fuzz/, with RNSPLAN_FUZZ).
+# rnsplan_tests (GoogleTest, tests/), rnsplan_bench (Google Benchmark, bench/), rnsplan_make_missions
+# (the reach-suite generator, bench/), fuzz_* (libFuzzer, fuzz/, with RNSPLAN_FUZZ).
 cmake_minimum_required(VERSION 3.16)
 project(rnsplan VERSION 0.1.0 LANGUAGES CXX)
 
@@ -115,11 +115,21 @@ endif()
 if(RNSPLAN_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   file(GLOB RNSPLAN_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+  # The reach-suite generator is a program of its own, not a Google Benchmark.
+  set(RNSPLAN_MAKE_MISSIONS_SOURCES ${PROJECT_SOURCE_DIR}/bench/make_reachable_missions.cpp
+                                    ${PROJECT_SOURCE_DIR}/bench/random_spacecraft.cpp)
+  list(REMOVE_ITEM RNSPLAN_BENCH_SOURCES ${RNSPLAN_MAKE_MISSIONS_SOURCES})
   add_executable(rnsplan_bench ${RNSPLAN_BENCH_SOURCES})
   target_link_libraries(rnsplan_bench PRIVATE rnsplan::core benchmark::benchmark)
   target_compile_options(rnsplan_bench PRIVATE ${RNSPLAN_WARNINGS})
   target_compile_definitions(rnsplan_bench PRIVATE RNSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# --- reach-suite generator (scripts/bench-reach, docs/benchmarks.md) ------------------------
+add_executable(rnsplan_make_missions ${PROJECT_SOURCE_DIR}/bench/make_reachable_missions.cpp
+                                     ${PROJECT_SOURCE_DIR}/bench/random_spacecraft.cpp)
+target_link_libraries(rnsplan_make_missions PRIVATE rnsplan::core CLI11::CLI11)
+target_compile_options(rnsplan_make_missions PRIVATE ${RNSPLAN_WARNINGS})
 
 # --- fuzz harnesses -----------------------------------------------------------------------
 if(RNSPLAN_FUZZ)
