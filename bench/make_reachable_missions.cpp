@@ -6,11 +6,12 @@
 //   walk-tool     the tool link's inertial position at the end of such a walk;
 //   uniform-tool  the tool position at a uniformly drawn collision-free configuration within
 //                 the joint limits (no witness: the RNS distribution is bracket-generating, so
-//                 such goals are reachable in the connected free space, PHYSICS.md sec. 3).
+//                 such a goal is reachable when its configuration lies in the start's connected
+//                 component of the free space, PHYSICS.md sec. 3; uniform draws may not).
 // The walk integrates dq = P_a(q) u (RK4, u piecewise-constant random unit directions), P_a the
 // projector onto ker Hbar_a, Hbar_a the columns of Hbar of the arm joints (every joint but the
-// wheels, which stay put), inside the joint limits and the mission's collision scene with the
-// free-floating base placement. Its attitude change is measured with integrateBaseAttitude and
+// declared wheels and other wheel-capable joints, which stay put), inside the joint limits and
+// the mission's collision scene with the free-floating base placement. Its attitude change is measured with integrateBaseAttitude and
 // must stay below the mission's tolerance (at most 1e-6 rad). Same arguments, same files.
 #include <CLI/CLI.hpp>
 #include <Eigen/SVD>
@@ -47,6 +48,10 @@ using nlohmann::ordered_json;
 constexpr double kLimitMargin = 0.02;
 // A walk that has this many steps in a row refused (limit or collision) is abandoned.
 constexpr int kMaxRefusedInRow = 200;
+// A direction u is dropped after this many steps per rad of its segment (and a walk after this
+// many per rad of its length): |P(q) u| can decay toward zero along the flow, where u turns
+// into the row space of Hbar_a, and the walk would stall there.
+constexpr double kMaxStepsPerLength = 4.0;
 // Walks tried per mission before the mission is given up.
 constexpr int kMaxWalks = 20;
 // Configurations drawn per uniform-tool mission before it is given up.
@@ -69,12 +74,12 @@ struct Options {
   std::string robot;
   std::string random_robot;  // SEED:DOF
   std::string base_mission;
-  std::string out = "reach-suite";
+  std::string out;
   std::string tool;
   int count = 5;
   std::uint64_t seed = 1;
-  double walk_length = 3.0;  // rad, joint-space arc length
-  double segment = 0.5;      // rad of arc per constant direction
+  double walk_length = 6.0;  // rad, joint-space arc length
+  double segment = 1.5;      // rad of arc per constant direction
   double step = 0.005;       // RK4 step of the path parameter (|u| = 1), rad
 };
 
@@ -345,6 +350,7 @@ Eigen::VectorXd randomDirection(Rng& rng, int n) {
 // Why walks were given up.
 struct WalkFailures {
   int boxed_in = 0;  // kMaxRefusedInRow steps in a row hit a limit or a collision
+  int stalled = 0;   // kMaxStepsPerLength steps per rad of walk did not make its length
   int attitude = 0;  // the witness attitude change exceeded the limit
   double worst_attitude = 0.0;
 };
@@ -363,12 +369,14 @@ std::optional<Walk> randomWalk(const Setup& s, const Options& opt, Rng& rng, dou
     Walk walk;
     std::vector<WalkStep> steps;
     Eigen::VectorXd q = s.scene.q_start, u;
-    double segment_left = 0.0;
+    double segment_left = 0.0, segment_steps_left = 0.0;
     int refused_in_row = 0;
-    while (walk.length < opt.walk_length && refused_in_row < kMaxRefusedInRow) {
-      if (segment_left <= 0.0) {
+    const double max_steps = kMaxStepsPerLength * opt.walk_length / h;
+    while (walk.length < opt.walk_length && refused_in_row < kMaxRefusedInRow && steps.size() < max_steps) {
+      if (segment_left <= 0.0 || segment_steps_left <= 0.0) {
         u = randomDirection(rng, static_cast<int>(s.arm.size()));
         segment_left = opt.segment;
+        segment_steps_left = kMaxStepsPerLength * opt.segment / h;
         ++walk.segments;
       }
       const Eigen::VectorXd k1 = field.rate(q, u);
@@ -386,11 +394,12 @@ std::optional<Walk> randomWalk(const Setup& s, const Options& opt, Rng& rng, dou
       steps.push_back(WalkStep{q, q1, k1, field.rate(q1, u)});
       walk.length += (q1 - q).norm();
       segment_left -= (q1 - q).norm();
+      --segment_steps_left;
       q = q1;
     }
     refused_total += walk.refused;
-    if (walk.length < opt.walk_length) {  // boxed in: start again
-      ++failures.boxed_in;
+    if (walk.length < opt.walk_length) {  // boxed in or stalled: start again
+      ++(refused_in_row == kMaxRefusedInRow ? failures.boxed_in : failures.stalled);
       continue;
     }
     walk.attitude_max = witnessAttitude(s, steps, h);
@@ -470,7 +479,7 @@ std::string makeMission(const Setup& s, const Options& opt, Kind kind, int index
     const auto walk = randomWalk(s, opt, rng, std::min(kWitnessAttitudeMax, attitude_tol), failures);
     if (!walk) {
       std::cerr << name << ": no collision-free reactionless walk of " << opt.walk_length << " rad within the limits in "
-                << kMaxWalks << " tries (" << failures.boxed_in << " boxed in by limits and collisions, "
+                << kMaxWalks << " tries (" << failures.boxed_in << " boxed in by limits and collisions, " << failures.stalled << " stalled, "
                 << failures.attitude << " with an attitude change above the limit, worst "
                 << sci(failures.worst_attitude) << " rad)\n";
       return "";
@@ -554,9 +563,9 @@ int main(int argc, char** argv) {
   app.add_option("--count", opt.count, "missions per kind (default 5)")->check(CLI::PositiveNumber);
   app.add_option("--seed", opt.seed, "seed of the goals (and of nothing else; default 1)");
   app.add_option("--tool", opt.tool, "tool link (default arm_ee, else the tip of the longest chain)");
-  app.add_option("--walk-length", opt.walk_length, "joint-space length of a walk, rad (default 3)")
+  app.add_option("--walk-length", opt.walk_length, "joint-space length of a walk, rad (default 6)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--segment", opt.segment, "length of a walk's constant-direction pieces, rad (default 0.5)")
+  app.add_option("--segment", opt.segment, "length of a walk's constant-direction pieces, rad (default 1.5)")
       ->check(CLI::PositiveNumber);
   app.add_option("--step", opt.step, "RK4 step of a walk, rad (default 0.005)")->check(CLI::PositiveNumber);
   try {
