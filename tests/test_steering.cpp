@@ -4,7 +4,16 @@
 // is reactionless for arm and wheels together.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
+
+#include "collision/collision_query.hpp"
 
 #include "dynamics/free_floating.hpp"
 #include "dynamics/rns.hpp"
@@ -123,6 +132,62 @@ TEST(RnsSteering, AssistFieldIsReactionlessForArmAndWheelsTogether) {
     wheel_share_sum += (s.ws.Hbar * arm_a).norm() / only;
   }
   EXPECT_LT(wheel_share_sum / 20.0, 0.5);
+}
+
+TEST(PlannerReach, FullJointGoalAtTheEndOfAReactionlessWalkIsSolvedAndSimulated) {
+  // planar3: three joints, coupling rank 1, RNS dimension 2, so a full joint goal (dimension 3)
+  // lies across the distribution. Goals at the end of random reactionless Fourier controls (the
+  // witnesses: a zero-disturbance path exists) must be solved, and `simulate` (an independent
+  // free-floating integration of the written CSV) must find the attitude within tolerance.
+  namespace fs = std::filesystem;
+  const std::string base = kSource + "/missions/planar3-reach.json";
+  const Mission mission = parseMissionFile(base);
+  const MissionScene scene = loadMissionScene(mission);
+  const RobotModel& model = *scene.model;
+  const RnsSystem sys = taskSystem(model, scene, false, scene.q_start);
+  RnsScratch s(model);
+  const RnsSteering steering(sys, SteeringOptions{});
+  CollisionWorkspace cws(*scene.world);
+  const FreeFloatingBase placement{scene.X_IB_start.linear(), scene.r_IG};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const Eigen::VectorXd from = sys.statePart(scene.q_start).head(sys.numDriven());
+  const fs::path dir = fs::temp_directory_path() / ("rnsplan_reach_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  int goals = 0;
+  for (int trial = 0; trial < 20 && goals < 3; ++trial) {
+    Eigen::MatrixXd witness(sys.numDriven(), 5);
+    for (int i = 0; i < witness.rows(); ++i)
+      for (int m = 0; m < witness.cols(); ++m) witness(i, m) = (m == 0 ? 0.6 : 0.5) * unit(rng);
+    SteeredPath walk;
+    steering.integrate(s, from, witness, 400, nullptr, &walk);
+    bool free = true;
+    for (const Eigen::VectorXd& x : walk.nodes)
+      free = free && (x.array() >= sys.lower().array()).all() && (x.array() <= sys.upper().array()).all() &&
+             !inCollision(*scene.world, cws, placement, sys.fullFromDriven(s, x));
+    if (!free) continue;
+    ++goals;
+    nlohmann::json m = nlohmann::json::parse(std::ifstream(base));
+    m["robot"]["urdf"] = kSource + "/robots/planar3/planar3.urdf";
+    m["name"] = "walk" + std::to_string(goals);
+    nlohmann::json joints;
+    for (int i = 0; i < sys.numDriven(); ++i) joints[model.jointName(sys.driven()[i])] = walk.nodes.back()(i);
+    m["tasks"] = {{{"name", "walk-goal"}, {"goal", {{"joints", joints}}}, {"tolerance", {{"joint_rad", 0.01}}}}};
+    m["expect"] = {{"solved", true}, {"attitude_error_rad_max", 1e-6}};
+    m["planner"]["time_limit_s"] = 600;  // the work budget ends the search, not the clock
+    const fs::path file = dir / ("walk" + std::to_string(goals) + ".json"), out = dir / ("out" + std::to_string(goals));
+    std::ofstream(file) << m.dump(2);
+    const std::string cli = RNSPLAN_CLI;
+    ASSERT_EQ(WEXITSTATUS(std::system((cli + " plan " + file.string() + " -o " + out.string() + " --quiet >/dev/null 2>&1").c_str())), 0)
+        << "walk goal " << goals << " not solved: " << std::ifstream(out / "report.json").rdbuf();
+    const std::string sim = (out / "sim.json").string();
+    ASSERT_EQ(WEXITSTATUS(std::system((cli + " simulate " + file.string() + " " + (out / "trajectory.csv").string() +
+                                       " --json > " + sim + " 2>/dev/null").c_str())), 0);
+    const nlohmann::json r = nlohmann::json::parse(std::ifstream(sim));
+    EXPECT_LE(r["attitude_error_rad_max"].get<double>(), 1e-6) << r.dump();
+  }
+  EXPECT_EQ(goals, 3);
+  fs::remove_all(dir);
 }
 
 }  // namespace
