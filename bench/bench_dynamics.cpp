@@ -1,6 +1,7 @@
 // Google Benchmark of the dynamics hot paths, one set per robot found in robots/<name>/<name>.urdf:
 // BM_MassMatrix (crba), BM_AngularCoupling (Hbar from q), BM_RnsProjector (Hbar and P from q),
-// BM_Gjm (generalized Jacobian of the end-effector frame), BM_Rnea and BM_ForwardDynamics. Configurations are random within the
+// BM_Gjm (generalized Jacobian of the end-effector frame), BM_Rnea, BM_PropagationStep (one RK4
+// step of the planners' reactionless field) and BM_ForwardDynamics. Configurations are random within the
 // joint limits (fixed seed) and cycled, so data-dependent work (the SVD's sweeps) is averaged.
 // Target: BM_RnsProjector/servicer7 (10 moving joints) under 1 us.
 #include <benchmark/benchmark.h>
@@ -21,6 +22,7 @@
 #include "dynamics/rnea.hpp"
 #include "dynamics/rns.hpp"
 #include "model/urdf_loader.hpp"
+#include "planners/rns_steering.hpp"
 
 namespace {
 
@@ -121,6 +123,28 @@ void forwardDynamics(benchmark::State& state, const Case& c) {
   cycle(state, c, [&](Workspace& ws, int k) { return rnsplan::forwardDynamics(*c.model, ws, states[k], c.tau[k]).data(); });
 }
 
+// One RK4 step of the planners' reactionless field (RnsSteering::integrate on a one-step grid,
+// every joint driven, a constant control): four evaluations of RnsSystem::drivenField.
+void propagationStep(benchmark::State& state, const Case& c) {
+  const int n = c.model->numJoints();
+  rnsplan::JointSplit split;
+  for (int j = 0; j < n; ++j) split.driven.push_back(j);
+  const rnsplan::RnsSystem sys(*c.model, split, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Constant(n, -1e3),
+                               Eigen::VectorXd::Constant(n, 1e3));
+  rnsplan::RnsScratch scratch(*c.model);
+  const rnsplan::RnsSteering steering(sys, rnsplan::SteeringOptions{});
+  Eigen::MatrixXd lambda = Eigen::MatrixXd::Zero(n, 2 * steering.options().harmonics + 1);
+  Eigen::VectorXd end;
+  int k = 0;
+  for (auto _ : state) {
+    lambda.col(0) = c.dq[k];
+    end = steering.integrate(scratch, c.q[k], lambda, 1, nullptr, nullptr);
+    benchmark::DoNotOptimize(end.data());
+    k = (k + 1) % kConfigurations;
+  }
+  state.SetLabel(std::to_string(n) + " joints");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -151,6 +175,8 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("BM_RnsProjector/" + name).c_str(), [c](benchmark::State& s) { rnsProjector(s, *c); });
     benchmark::RegisterBenchmark(("BM_Gjm/" + name).c_str(), [c](benchmark::State& s) { gjm(s, *c); });
     benchmark::RegisterBenchmark(("BM_Rnea/" + name).c_str(), [c](benchmark::State& s) { rnea(s, *c); });
+    benchmark::RegisterBenchmark(("BM_PropagationStep/" + name).c_str(),
+                                 [c](benchmark::State& s) { propagationStep(s, *c); });
     benchmark::RegisterBenchmark(("BM_ForwardDynamics/" + name).c_str(),
                                  [c](benchmark::State& s) { forwardDynamics(s, *c); });
   }

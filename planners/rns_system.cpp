@@ -195,8 +195,9 @@ void RnsSystem::drivenField(RnsScratch& s, const Eigen::VectorXd& x_a, const Eig
   dq_a = v;
   dq_a.noalias() -= s.A.transpose() * s.Av;
   if (Pi) {
+    s.SA.noalias() = S_pinv * s.A;
     Pi->setIdentity(na, na);
-    Pi->noalias() -= s.A.transpose() * (S_pinv * s.A);
+    Pi->noalias() -= s.A.transpose() * s.SA;
   }
 }
 

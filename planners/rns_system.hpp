@@ -61,8 +61,9 @@ struct RnsScratch {
   Eigen::VectorXd c_singular_values;
   int rank = 0;  // rank of M
   // drivenField buffers (sized once; the field does not allocate).
-  Eigen::VectorXd q_full, Av;
-  Eigen::MatrixXd A, B;
+  Eigen::VectorXd q_full;
+  Eigen::Vector3d Av;
+  Matrix3Xd A, B, SA;
   Eigen::Matrix3d S;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> S_eigen;
 };

@@ -17,6 +17,7 @@
 #include "dynamics/rnea.hpp"
 #include "dynamics/rns.hpp"
 #include "model/urdf_loader.hpp"
+#include "planners/rns_system.hpp"
 #include "random_robot.hpp"
 
 extern "C" {
@@ -124,6 +125,31 @@ void expectHotPathAllocationFree(const RobotModel& model) {
   EXPECT_EQ(allocationsOf([&] { sink += rnea(model, ws, qs[3], nu0, dq, dnu0, ddq)(0); }), 0) << "rnea";
   EXPECT_EQ(allocationsOf(all), 0) << "the whole hot path";
   EXPECT_TRUE(std::isfinite(sink));
+}
+
+// The reactionless field of the planners' search (RnsSystem::drivenField, every joint driven).
+void expectFieldAllocationFree(const RobotModel& model) {
+  const int n = model.numJoints();
+  JointSplit split;
+  for (int j = 0; j < n; ++j) split.driven.push_back(j);
+  const RnsSystem sys(model, split, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Constant(n, -3.0),
+                      Eigen::VectorXd::Constant(n, 3.0));
+  RnsScratch s(model);
+  const Eigen::VectorXd x = Eigen::VectorXd::Constant(n, 0.3), v = Eigen::VectorXd::Constant(n, 0.1);
+  Eigen::VectorXd dq(n);
+  Eigen::MatrixXd Pi(n, n);
+  sys.drivenField(s, x, v, dq, &Pi);  // warm-up: sizes the scratch
+  EXPECT_EQ(allocationsOf([&] { sys.drivenField(s, x, v, dq); }), 0) << "drivenField";
+  EXPECT_EQ(allocationsOf([&] { sys.drivenField(s, x, v, dq, &Pi); }), 0) << "drivenField with its matrix";
+  EXPECT_TRUE(dq.allFinite());
+}
+
+TEST(NoAlloc, ReactionlessFieldOnTheShippedRobots) {
+  for (const std::string& name : test::shippedRobotNames())
+    if (const std::optional<RobotModel> m = test::loadShippedRobot(name)) {
+      SCOPED_TRACE(name);
+      expectFieldAllocationFree(*m);
+    }
 }
 
 TEST(NoAlloc, HotPathOnRandomTrees) {
