@@ -21,6 +21,9 @@ enum class JointType { Revolute, Continuous, Prismatic };
 
 // Largest number of moving joints (the dynamics workspace keeps fixed-size SVD storage).
 constexpr int kMaxMovingJoints = 128;
+// Largest number of URDF links: room for fixed-joint frames beside the moving bodies, and a bound
+// on the depth of the loader's tree walk (recursive: 70 000 chained links overflow the stack).
+constexpr int kMaxLinks = 1024;
 
 const char* toString(JointType type);
 

@@ -12,35 +12,54 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <mutex>
 #include <sstream>
 
 #include "model/errors.hpp"
+#include "model/input_file.hpp"
+#include "model/limits.hpp"
 
 namespace rnsplan {
 namespace {
 
-// urdfdom reports parse problems through console_bridge; collect them for our message
-// instead of letting a library print.
+// urdfdom reports parse problems through console_bridge, and on a value it cannot read (mass
+// "nan", box size "nan 1 1", an empty <geometry>) logs an error, drops the element and returns a
+// model anyway. Collect every warning and error: a URDF that makes urdfdom complain is refused.
 class CapturingHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) first_error = text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages.push_back(text);
   }
-  std::string first_error;
+  std::vector<std::string> messages;
 };
 
-urdf::ModelInterfaceSharedPtr parseWithCapturedErrors(const std::string& xml, std::string& error) {
+urdf::ModelInterfaceSharedPtr parseWithCapturedErrors(const std::string& xml, std::vector<std::string>& messages) {
   static std::mutex console_mutex;  // console_bridge's handler is process-global
   std::lock_guard<std::mutex> lock(console_mutex);
   CapturingHandler handler;
   console_bridge::useOutputHandler(&handler);
   urdf::ModelInterfaceSharedPtr parsed = urdf::parseURDF(xml);
   console_bridge::restorePreviousOutputHandler();
-  error = handler.first_error;
+  messages = std::move(handler.messages);
   return parsed;
+}
+
+// The element urdfdom's messages name ("... for Link [arm_l1]" -> link "arm_l1"), or empty.
+std::string urdfdomPlace(const std::vector<std::string>& messages) {
+  for (const char* kind : {"Link", "joint", "Joint"}) {
+    const std::string tag = std::string(kind) + " [";
+    for (const std::string& m : messages) {
+      const std::size_t at = m.find(tag);
+      const std::size_t end = at == std::string::npos ? at : m.find(']', at);
+      if (end != std::string::npos) {
+        std::string element = kind;
+        element[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(element[0])));
+        return element + " \"" + m.substr(at + tag.size(), end - at - tag.size()) + "\"";
+      }
+    }
+  }
+  return "";
 }
 
 // urdfdom links a parsed tree by shared_ptr from parent to child lists; a kinematic loop (a joint
@@ -64,13 +83,31 @@ class ParsedUrdf {
   urdf::ModelInterfaceSharedPtr model_;
 };
 
-// "line L, column C" of the first XML syntax error, or empty when the XML itself is well formed
-// (urdfdom does not say where; TinyXML, the parser it uses, does).
-std::string xmlErrorPlace(const std::string& xml) {
+// Before urdfdom sees the text: well-formed XML (else "line L, column C" of the first syntax
+// error: urdfdom does not say where, TinyXML, the parser it uses, does), a <robot> root (a JSON
+// file or /etc/passwd is "not a URDF", not urdfdom's "Error document empty"), and at most
+// kMaxLinks links, counted before any tree walk recurses over them.
+void checkUrdfDocument(const std::string& xml, const std::string& source) {
   TiXmlDocument document;
   document.Parse(xml.c_str());
-  if (!document.Error() || document.ErrorRow() <= 0) return "";
-  return "line " + std::to_string(document.ErrorRow()) + ", column " + std::to_string(document.ErrorCol());
+  if (document.Error()) {
+    const std::string place = document.ErrorRow() > 0 ? "line " + std::to_string(document.ErrorRow()) + ", column " +
+                                                            std::to_string(document.ErrorCol())
+                                                      : "";
+    const TiXmlElement* root = document.RootElement();
+    if (!root) throw InputError(source, place, "not a URDF: expected XML with a <robot> root element");
+    throw InputError(source, place, std::string("not a valid URDF: ") + document.ErrorDesc());
+  }
+  const TiXmlElement* root = document.RootElement();
+  if (!root || std::string(root->Value()) != "robot")
+    throw InputError(source, "", std::string("not a URDF: expected a <robot> root element, found ") +
+                                     (root ? "<" + std::string(root->Value()).substr(0, 40) + ">" : "none"));
+  std::size_t links = 0;
+  for (const TiXmlElement* e = root->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) ++links;
+  if (links > kMaxLinks)
+    throw InputError(source, "", std::to_string(links) + " links: rnsplan loads at most " + std::to_string(kMaxLinks) +
+                                     " (at most " + std::to_string(kMaxMovingJoints) +
+                                     " moving joints, the rest merged by fixed joints)");
 }
 
 Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
@@ -176,7 +213,7 @@ class Builder {
     for (const urdf::JointSharedPtr& joint : joints) {
       urdf::LinkConstSharedPtr child = urdf_.getLink(joint->child_link_name);
       const Eigen::Isometry3d X_LJ = toIsometry(joint->parent_to_joint_origin_transform);
-      checkFinite(X_LJ.matrix(), "joint \"" + joint->name + "\" <origin>");
+      checkOrigin(X_LJ, "joint \"" + joint->name + "\" <origin>");
       if (joint->type == urdf::Joint::FIXED) {
         visit(*child, body, X_BL * X_LJ);
         continue;
@@ -221,13 +258,14 @@ class Builder {
       checkFinite(Eigen::Vector4d(lim.lower, lim.upper, lim.effort, lim.velocity), place + " <limit>");
       if (lim.effort < 0.0 || lim.velocity < 0.0)
         throw InputError(source_, place + " <limit>", "effort and velocity limits must be >= 0");
+      if (lim.velocity != 0.0 && !limits::kJointSpeed.contains(lim.velocity))
+        throw InputError(source_, place + " <limit velocity>", outOfRange(lim.velocity, limits::kJointSpeed));
       b.effort_limit = lim.effort;
       b.velocity_limit = lim.velocity;
       if (b.joint_type != JointType::Continuous) {
         if (lim.lower > lim.upper)
           throw InputError(source_, place + " <limit>",
-                           "lower (" + std::to_string(lim.lower) + ") is above upper (" +
-                               std::to_string(lim.upper) + ")");
+                           "lower (" + shortNumber(lim.lower) + ") is above upper (" + shortNumber(lim.upper) + ")");
         b.lower = lim.lower;
         b.upper = lim.upper;
       }
@@ -255,7 +293,7 @@ class Builder {
     checkFinite(I, place);
     if (!std::isfinite(in.mass)) throw InputError(source_, place, "mass is not a finite number");
     if (in.mass < 0.0)
-      throw InputError(source_, place, "negative mass " + std::to_string(in.mass) + " kg; a mass is >= 0");
+      throw InputError(source_, place, "negative mass " + shortNumber(in.mass) + " kg; a mass is >= 0");
     if (in.mass == 0.0) return;
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I, Eigen::EigenvaluesOnly);
     const Eigen::Vector3d m = eig.eigenvalues();  // ascending
@@ -273,6 +311,7 @@ class Builder {
       if (options_.strict) throw InputError(source_, place, os.str() + " (refused under --strict)");
       warnings_.push_back(source_ + ": " + place + ": " + os.str() + "; loaded anyway");
     }
+    checkOrigin(toIsometry(in.origin), place + " <origin>");
     const Eigen::Isometry3d X_BC = X_BL * toIsometry(in.origin);
     masses_[body].push_back(PartialMass{in.mass, X_BC.translation(),
                                         X_BC.linear() * I * X_BC.linear().transpose()});
@@ -284,15 +323,14 @@ class Builder {
       if (!c || !c->geometry) continue;
       CollisionShape s;
       s.link = link.name;
+      checkOrigin(toIsometry(c->origin), place + " <origin>");
       s.X_BG = X_BL * toIsometry(c->origin);
-      checkFinite(s.X_BG.matrix(), place + " <origin>");
       switch (c->geometry->type) {
         case urdf::Geometry::BOX: {
           const auto& g = static_cast<const urdf::Box&>(*c->geometry);
           s.kind = CollisionShape::Kind::Box;
           s.box_size << g.dim.x, g.dim.y, g.dim.z;
-          if (!(s.box_size.minCoeff() > 0.0) || !s.box_size.allFinite())
-            throw InputError(source_, place, "box size must be three positive lengths in m");
+          for (const double edge : {g.dim.x, g.dim.y, g.dim.z}) checkRange(edge, limits::kShapeLength, place + " <box size>");
           break;
         }
         case urdf::Geometry::CYLINDER: {
@@ -300,16 +338,15 @@ class Builder {
           s.kind = CollisionShape::Kind::Cylinder;
           s.radius = g.radius;
           s.length = g.length;
-          if (!(s.radius > 0.0 && s.length > 0.0 && std::isfinite(s.radius) && std::isfinite(s.length)))
-            throw InputError(source_, place, "cylinder radius and length must be positive, in m");
+          checkRange(s.radius, limits::kShapeLength, place + " <cylinder radius>");
+          checkRange(s.length, limits::kShapeLength, place + " <cylinder length>");
           break;
         }
         case urdf::Geometry::SPHERE: {
           const auto& g = static_cast<const urdf::Sphere&>(*c->geometry);
           s.kind = CollisionShape::Kind::Sphere;
           s.radius = g.radius;
-          if (!(s.radius > 0.0 && std::isfinite(s.radius)))
-            throw InputError(source_, place, "sphere radius must be positive, in m");
+          checkRange(s.radius, limits::kShapeLength, place + " <sphere radius>");
           break;
         }
         case urdf::Geometry::MESH: {
@@ -317,6 +354,7 @@ class Builder {
           s.kind = CollisionShape::Kind::Mesh;
           s.mesh_path = resolveMesh(g.filename);
           s.mesh_scale << g.scale.x, g.scale.y, g.scale.z;
+          for (const double f : {g.scale.x, g.scale.y, g.scale.z}) checkRange(f, limits::kMeshScale, place + " <mesh scale>");
           break;
         }
       }
@@ -381,6 +419,16 @@ class Builder {
       throw InputError(source_, "", "the robot has no mass; give the base link an <inertial>");
   }
 
+  void checkRange(double v, const NumberRange& range, const std::string& place) const {
+    if (!range.contains(v)) throw InputError(source_, place, outOfRange(v, range));
+  }
+
+  // A finite rotation and a translation within limits::kCoordinate.
+  void checkOrigin(const Eigen::Isometry3d& X, const std::string& place) const {
+    checkFinite(X.matrix(), place);
+    for (int i = 0; i < 3; ++i) checkRange(X.translation()(i), limits::kCoordinate, place + " xyz");
+  }
+
   template <typename Derived>
   void checkFinite(const Eigen::MatrixBase<Derived>& m, const std::string& place) const {
     if (!m.allFinite()) throw InputError(source_, place, "contains a value that is not a finite number");
@@ -399,22 +447,24 @@ class Builder {
 
 RobotModel loadUrdfString(const std::string& xml, const std::string& source,
                           const UrdfLoadOptions& options, const std::string& base_dir) {
-  std::string error;
-  const ParsedUrdf parsed(parseWithCapturedErrors(xml, error));
+  checkUrdfDocument(xml, source);
+  std::vector<std::string> messages;
+  const ParsedUrdf parsed(parseWithCapturedErrors(xml, messages));
+  std::string complaints;
+  for (const std::string& m : messages) complaints += (complaints.empty() ? "" : "; ") + m;
   if (!parsed.get())
-    throw InputError(source, xmlErrorPlace(xml),
-                     "not a valid URDF" + (error.empty() ? std::string() : ": " + error));
+    throw InputError(source, urdfdomPlace(messages), "not a valid URDF" + (complaints.empty() ? "" : ": " + complaints));
+  if (!messages.empty())
+    throw InputError(source, urdfdomPlace(messages),
+                     "urdfdom cannot read it (" + complaints +
+                         "); write every number as a finite decimal (e.g. 0.5) and give every element its content");
   return Builder(*parsed.get(), source, base_dir, options).build();
 }
 
 RobotModel loadUrdfFile(const std::string& path, const UrdfLoadOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path))
-    throw InputError(path, "", "cannot read the URDF file (check the path)");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+  const std::string xml = readInputFile(path, "URDF file");
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return loadUrdfString(buffer.str(), path, options, dir.empty() ? "." : dir);
+  return loadUrdfString(xml, path, options, dir.empty() ? "." : dir);
 }
 
 void validateWheels(const RobotModel& model, const std::vector<std::string>& wheel_names,
