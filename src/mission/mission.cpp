@@ -5,20 +5,18 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <iomanip>
-#include <iterator>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "model/errors.hpp"
+#include "model/input_file.hpp"
+#include "model/limits.hpp"
 #include "model/robot_model.hpp"
 #include "model/urdf_loader.hpp"
 
@@ -61,7 +59,19 @@ namespace {
 
 // --- message helpers ------------------------------------------------------------------------
 
-std::string quote(const std::string& s) { return "\"" + s + "\""; }
+// `s` cut to at most `max` bytes (at a UTF-8 character boundary) with "..." when longer: what the
+// user wrote may be megabytes long, and a message is one line.
+std::string shorten(const std::string& s, std::size_t max) {
+  if (s.size() <= max) return s;
+  std::size_t cut = max - 3;
+  while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
+  return s.substr(0, cut) + "...";
+}
+
+// A name or value as written, quoted and at most 80 characters long.
+std::string quote(const std::string& s) { return "\"" + shorten(s, 80) + "\""; }
+// A path, quoted and complete.
+std::string quotePath(const std::string& s) { return "\"" + s + "\""; }
 
 std::string number(double v) {
   std::ostringstream o;
@@ -89,11 +99,10 @@ std::string child(const std::string& pointer, std::size_t index) {
 
 // What the user wrote, short and on one line, for "got ..." in messages.
 std::string describe(const json& j) {
-  std::string text = j.dump();
-  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  if (j.is_object()) return "an object";
+  if (j.is_array()) return "an array";
+  const std::string text = shorten(j.dump(), 40);
   switch (j.type()) {
-    case json::value_t::object: return "an object";
-    case json::value_t::array: return "an array";
     case json::value_t::string: return "the string " + text;
     case json::value_t::boolean: return "the boolean " + text;
     case json::value_t::null: return "null";
@@ -174,6 +183,14 @@ class Reader {
     return v;
   }
 
+  // A finite number within `range` (model/limits.hpp); outside, the message gives the value,
+  // the range and its reason.
+  double inRange(const json& j, const std::string& pointer, const NumberRange& range) const {
+    const double v = finite(j, pointer, range.unit);
+    if (!range.contains(v)) fail(pointer, outOfRange(v, range));
+    return v;
+  }
+
   double positive(const json& j, const std::string& pointer, const std::string& unit) const {
     const double v = finite(j, pointer, unit);
     if (!(v > 0)) fail(pointer, "must be positive (" + unit + "), got " + number(v));
@@ -232,15 +249,15 @@ class Reader {
     return static_cast<std::size_t>(it - choices.begin());
   }
 
-  Eigen::Vector3d vector3(const json& j, const std::string& pointer, const std::string& unit,
-                          bool positive_entries = false) const {
+  // Three numbers, each within `range`; `what` says what they are ("full edge lengths").
+  Eigen::Vector3d vector3(const json& j, const std::string& pointer, const std::string& what,
+                          const NumberRange& range) const {
+    const std::string unit = what + (range.unit[0] ? std::string(", ") + range.unit : "");
     if (!j.is_array() || j.size() != 3)
       fail(pointer, "expected an array of 3 numbers (" + unit + "), got " + describe(j) +
                         (j.is_array() ? " of " + std::to_string(j.size()) : ""));
     Eigen::Vector3d v;
-    for (std::size_t i = 0; i < 3; ++i)
-      v[static_cast<Eigen::Index>(i)] = positive_entries ? positive(j[i], child(pointer, i), unit)
-                                                         : finite(j[i], child(pointer, i), unit);
+    for (std::size_t i = 0; i < 3; ++i) v[static_cast<Eigen::Index>(i)] = inRange(j[i], child(pointer, i), range);
     return v;
   }
 
@@ -267,17 +284,20 @@ class Reader {
     JointValues out;
     for (const auto& item : j.items()) {
       if (item.key().empty()) fail(child(pointer, item.key()), "a joint name must not be empty");
-      out[item.key()] = finite(item.value(), child(pointer, item.key()), "rad, m for prismatic joints");
+      out[item.key()] = inRange(item.value(), child(pointer, item.key()), limits::kJointPosition);
     }
     return out;
+  }
+
+  Eigen::Vector3d rpy(const json& j, const std::string& pointer) const {
+    return vector3(j, pointer, "roll-pitch-yaw about fixed x, y, z", limits::kAngle);
   }
 
   Pose pose(const json& j, const std::string& pointer) const {
     object(j, pointer, {"xyz", "rpy"});
     Pose p;
-    if (const json* v = find(j, "xyz")) p.xyz = vector3(*v, child(pointer, "xyz"), "m");
-    if (const json* v = find(j, "rpy"))
-      p.rpy = vector3(*v, child(pointer, "rpy"), "rad, roll-pitch-yaw about fixed x, y, z");
+    if (const json* v = find(j, "xyz")) p.xyz = vector3(*v, child(pointer, "xyz"), "position", limits::kCoordinate);
+    if (const json* v = find(j, "rpy")) p.rpy = rpy(*v, child(pointer, "rpy"));
     return p;
   }
 
@@ -286,9 +306,14 @@ class Reader {
                            const std::string& what) const {
     const fs::path resolved = (fs::path(file_).parent_path() / written).lexically_normal();
     std::error_code ec;
-    if (!fs::is_regular_file(resolved, ec))
+    const fs::file_status status = fs::status(resolved, ec);
+    if (fs::is_directory(status))
+      fail(pointer, what + " " + quote(written) + " is a folder (" + quotePath(resolved.string()) + "); expected a file");
+    if (fs::exists(status) && !fs::is_regular_file(status))
+      fail(pointer, what + " " + quote(written) + " is not a regular file (a device, FIFO or socket)");
+    if (!fs::is_regular_file(status))
       fail(pointer, what + " " + quote(written) + " not found (looked for " +
-                        quote(resolved.string()) + "; paths are relative to the mission file)");
+                        quotePath(resolved.string()) + "; paths are relative to the mission file)");
     return resolved.string();
   }
 
@@ -319,7 +344,11 @@ Mission::Robot parseRobot(const Reader& r, const json& j, const std::string& p) 
     }
   }
   if (const json* v = Reader::find(j, "padding_m"))
+  {
     robot.padding_m = r.nonNegative(*v, child(p, "padding_m"), "m");
+    if (robot.padding_m != 0.0 && !limits::kPadding.contains(robot.padding_m))
+      r.fail(child(p, "padding_m"), outOfRange(robot.padding_m, limits::kPadding));
+  }
   return robot;
 }
 
@@ -346,15 +375,16 @@ Mission::Obstacle parseObstacle(const Reader& r, const json& j, const std::strin
   const json& s = *Reader::find(j, shapes[0].c_str());
   if (shapes[0] == "box") {
     o.shape = Mission::Obstacle::Shape::Box;
-    o.box_size = r.vector3(s, ps, "full edge lengths, m", true);
+    o.box_size = r.vector3(s, ps, "full edge lengths", limits::kShapeLength);
   } else if (shapes[0] == "sphere") {
     o.shape = Mission::Obstacle::Shape::Sphere;
-    o.radius = r.positive(s, ps, "radius, m");
+    o.radius = r.inRange(s, ps, limits::kShapeLength);
   } else if (shapes[0] == "cylinder") {
     o.shape = Mission::Obstacle::Shape::Cylinder;
     r.object(s, ps, {"radius", "length"});
-    o.radius = r.positive(r.require(s, ps, "radius", "m"), child(ps, "radius"), "m");
-    o.length = r.positive(r.require(s, ps, "length", "m, along the local z axis"), child(ps, "length"), "m");
+    o.radius = r.inRange(r.require(s, ps, "radius", "m"), child(ps, "radius"), limits::kShapeLength);
+    o.length = r.inRange(r.require(s, ps, "length", "m, along the local z axis"), child(ps, "length"),
+                         limits::kShapeLength);
   } else {
     o.shape = Mission::Obstacle::Shape::Mesh;
     r.object(s, ps, {"file", "scale"});
@@ -362,7 +392,7 @@ Mission::Obstacle parseObstacle(const Reader& r, const json& j, const std::strin
     const std::string file = r.string(r.require(s, ps, "file", "mesh file, relative to the mission file"),
                                       pf, "mesh file path, relative to the mission file");
     o.mesh_path = r.existingFile(file, pf, "mesh file");
-    if (const json* v = Reader::find(s, "scale")) o.mesh_scale = r.vector3(*v, child(ps, "scale"), "factors", true);
+    if (const json* v = Reader::find(s, "scale")) o.mesh_scale = r.vector3(*v, child(ps, "scale"), "factors", limits::kMeshScale);
   }
   if (const json* v = Reader::find(j, "pose")) o.pose = r.pose(*v, child(p, "pose"));
   return o;
@@ -387,9 +417,9 @@ Mission::Task parseTask(const Reader& r, const json& j, const std::string& p) {
   } else if (link) {
     Mission::LinkGoal goal;
     goal.link = r.string(*link, child(pg, "link"), "link name");
-    goal.xyz = r.vector3(r.require(g, pg, "xyz", "the link origin's goal position, m"), child(pg, "xyz"), "m");
-    if (const json* v = Reader::find(g, "rpy"))
-      goal.rpy = r.vector3(*v, child(pg, "rpy"), "rad, roll-pitch-yaw about fixed x, y, z");
+    goal.xyz = r.vector3(r.require(g, pg, "xyz", "the link origin's goal position, m"), child(pg, "xyz"),
+                         "position", limits::kCoordinate);
+    if (const json* v = Reader::find(g, "rpy")) goal.rpy = r.rpy(*v, child(pg, "rpy"));
     task.goal = goal;
   } else {
     r.fail(pg, "missing required key \"joints\" or \"link\" (a goal gives joint positions, or a link "
@@ -423,17 +453,12 @@ Mission::Reaction parseReaction(const Reader& r, const json& j, const std::strin
 
 Mission::Limits parseLimits(const Reader& r, const json& j, const std::string& p) {
   r.object(j, p, {"joint_velocity_scale", "joint_acceleration_rad_s2"});
-  Mission::Limits limits;
-  if (const json* v = Reader::find(j, "joint_velocity_scale")) {
-    const std::string pv = child(p, "joint_velocity_scale");
-    limits.joint_velocity_scale = r.positive(*v, pv, "fraction of the URDF velocity limits");
-    if (limits.joint_velocity_scale > 1)
-      r.fail(pv, "must be at most 1 (a fraction of the URDF velocity limits), got " +
-                     number(limits.joint_velocity_scale));
-  }
+  Mission::Limits out;
+  if (const json* v = Reader::find(j, "joint_velocity_scale"))
+    out.joint_velocity_scale = r.inRange(*v, child(p, "joint_velocity_scale"), limits::kVelocityScale);
   if (const json* v = Reader::find(j, "joint_acceleration_rad_s2"))
-    limits.joint_acceleration_rad_s2 = r.positive(*v, child(p, "joint_acceleration_rad_s2"), "rad/s^2");
-  return limits;
+    out.joint_acceleration_rad_s2 = r.inRange(*v, child(p, "joint_acceleration_rad_s2"), limits::kJointAcceleration);
+  return out;
 }
 
 Mission::Planner parsePlanner(const Reader& r, const json& j, const std::string& p) {
@@ -570,6 +595,30 @@ std::string jointUnit(const RobotModel& model, int j) {
 
 }  // namespace
 
+void checkJsonText(const std::string& text, const std::string& path) {
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\0')
+      throw InputError(path, lineColumn(text, i + 1), "contains a NUL byte, which no JSON text holds (is it a binary file?)");
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth)
+        throw InputError(path, lineColumn(text, i + 1),
+                         "arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) +
+                             " levels (a mission needs 5)");
+    } else if (c == ']' || c == '}') {
+      --depth;  // unbalanced brackets are the parser's to report
+    }
+  }
+}
+
 Mission parseMissionJson(const json& doc, const std::string& source_path) {
   const Reader r(source_path);
   if (!doc.is_object()) r.fail("", "expected a JSON object (a mission), got " + describe(doc));
@@ -577,7 +626,8 @@ Mission parseMissionJson(const json& doc, const std::string& source_path) {
   // The version first, so that a newer format is reported as such rather than as unknown keys.
   const json& version = r.require(doc, "", "rnsplan", "the mission format version: 1");
   if (!version.is_number() || version.get<double>() != kMissionFormatVersion)
-    r.fail("/rnsplan", "unsupported mission format version " + version.dump() +
+    r.fail("/rnsplan", "unsupported mission format version " +
+                           (version.is_primitive() ? shorten(version.dump(), 40) : describe(version)) +
                            " (this rnsplan reads format 1)");
 
   r.object(doc, "", {"$schema", "rnsplan", "name", "description", "robot", "start", "environment",
@@ -637,20 +687,15 @@ Mission parseMissionJson(const json& doc, const std::string& source_path) {
   if (const json* v = Reader::find(doc, "planner")) m.planner = parsePlanner(r, *v, "/planner");
   if (const json* v = Reader::find(doc, "output")) {
     r.object(*v, "/output", {"dt"});
-    if (const json* dt = Reader::find(*v, "dt")) m.output.dt = r.positive(*dt, "/output/dt", "s");
+    if (const json* dt = Reader::find(*v, "dt")) m.output.dt = r.inRange(*dt, "/output/dt", limits::kOutputDt);
   }
   if (const json* v = Reader::find(doc, "expect")) m.expect = parseExpect(r, *v, "/expect");
   return m;
 }
 
 Mission parseMissionFile(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(path, "", "no such mission file");
-  if (fs::is_directory(path, ec)) throw InputError(path, "", "is a folder; expected a mission .json file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", std::string("cannot read the mission file: ") + std::strerror(errno));
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(path, "", std::string("cannot read the mission file: ") + std::strerror(errno));
+  const std::string text = readInputFile(path, "mission file");
+  checkJsonText(text, path);
   json doc;
   PointerTracker tracker(path);
   try {
@@ -707,6 +752,16 @@ void validateMissionAgainstRobot(const Mission& m, const RobotModel& model) {
     link(m.robot.disabled_collisions[i].second, child(p, 1));
   }
   withinLimits(m.start.joints, "/start/joints");
+  // The loader bounds each URDF speed; the scale must not take one below the bound either.
+  for (int j = 0; j < model.numJoints(); ++j) {
+    const double urdf_speed = model.jointBody(j).velocity_limit;
+    const double speed = m.limits.joint_velocity_scale * urdf_speed;
+    if (urdf_speed > 0.0 && !isWheel(model.jointName(j)) && !limits::kJointSpeed.contains(speed))
+      r.fail("/limits/joint_velocity_scale",
+             shortNumber(m.limits.joint_velocity_scale) + " scales the velocity limit " + shortNumber(urdf_speed) +
+                 " of joint " + quote(model.jointName(j)) + " to " + shortNumber(speed) +
+                 "; a scaled limit must be " + rangeText(limits::kJointSpeed) + " (" + limits::kJointSpeed.why + ")");
+  }
   for (std::size_t i = 0; i < m.tasks.size(); ++i) {
     const std::string pg = child(child("/tasks", i), "goal");
     if (const auto* g = std::get_if<Mission::JointGoal>(&m.tasks[i].goal)) {

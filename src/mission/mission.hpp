@@ -142,7 +142,16 @@ struct Mission {
   Expect expect;
 };
 
-// Reads and parses a mission file. A JSON syntax error is reported as "line L, column C".
+// Deepest nesting of arrays and objects in a JSON input: a mission needs 5 levels; nlohmann's
+// dump() and error paths recurse once per level, so 70 000 levels overflow the stack.
+inline constexpr int kMaxJsonDepth = 64;
+
+// Throws InputError ("path: line L, column C: ...") when `text` nests arrays and objects deeper
+// than kMaxJsonDepth or holds a NUL byte (text after a NUL is not JSON). Cheap: one pass over the
+// bytes, strings skipped; run it before nlohmann parses the text.
+void checkJsonText(const std::string& text, const std::string& path);
+
+// Reads and parses a mission file (readInputFile, checkJsonText). A JSON syntax error is reported as "line L, column C".
 Mission parseMissionFile(const std::string& path);
 
 // Checks the format of a parsed document and builds the mission. source_path is the mission
