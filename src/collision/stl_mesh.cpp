@@ -2,19 +2,26 @@
 // float32) and ASCII ("facet normal ... outer loop vertex x y z ... endloop endfacet").
 #include "collision/stl_mesh.hpp"
 
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 
 #include "model/errors.hpp"
+#include "model/input_file.hpp"
+#include "model/limits.hpp"
 
 namespace rnsplan {
 namespace {
 
 constexpr std::size_t kBinaryHeader = 84;
 constexpr std::size_t kBinaryTriangle = 50;
+// Largest |coordinate| of a vertex, in the file's units: 1000 km in m, 1 km in mm (the mesh scale
+// is bounded separately, limits::kMeshScale); float32 STL values reach 3e38.
+constexpr double kMaxCoordinate = 1e6;
+// A triangle counts as having area above this fraction of the squared bounding-box diagonal
+// (1e-12: a double cross product of coordinates of that box is exact to ~1e-16 of it).
+constexpr double kDegenerateArea = 1e-12;
 
 std::uint32_t readU32(const char* p) {
   const auto* b = reinterpret_cast<const unsigned char*>(p);
@@ -60,9 +67,7 @@ TriangleMesh parseAscii(const std::string& data, const std::string& path) {
 }  // namespace
 
 TriangleMesh readStl(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path, "", "cannot read the mesh file (check the path)");
-  const std::string data((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const std::string data = readInputFile(path, "mesh file");
 
   TriangleMesh mesh;
   // Some binary files also begin with "solid", so the size test comes first.
@@ -76,8 +81,25 @@ TriangleMesh readStl(const std::string& path) {
                                "STL starting with \"solid\")");
 
   if (mesh.vertices.empty()) throw InputError(path, "", "the STL file has no triangles");
-  for (const Eigen::Vector3d& v : mesh.vertices)
+  for (const Eigen::Vector3d& v : mesh.vertices) {
     if (!v.allFinite()) throw InputError(path, "", "the STL file has a vertex that is not a finite number");
+    if (v.cwiseAbs().maxCoeff() > kMaxCoordinate)
+      throw InputError(path, "", "the STL file has a vertex coordinate of " + shortNumber(v.cwiseAbs().maxCoeff()) +
+                                     "; at most " + shortNumber(kMaxCoordinate) + " (in the file's units) is allowed");
+  }
+  // FCL's GJK (libccd) aborts the process on a mesh without extent; one triangle with area is
+  // enough (flat plates and stray slivers are fine).
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& v : mesh.vertices) box.extend(v);
+  const double area_floor = kDegenerateArea * box.sizes().squaredNorm();
+  bool has_area = false;
+  for (std::size_t t = 0; t + 2 < mesh.vertices.size() && !has_area; t += 3) {
+    const Eigen::Vector3d& a = mesh.vertices[t];
+    has_area = 0.5 * (mesh.vertices[t + 1] - a).cross(mesh.vertices[t + 2] - a).norm() > area_floor;
+  }
+  if (!has_area)
+    throw InputError(path, "", "every triangle of the STL file has zero area (all its vertices on a line or a "
+                               "point): a degenerate mesh, which collision checking cannot use");
   return mesh;
 }
 
