@@ -19,6 +19,15 @@ namespace {
 // Default integrator step: at most this long, and at least ten steps per sample interval.
 constexpr double kDefaultMaxStep = 1e-3;
 constexpr int kMinStepsPerInterval = 10;
+// Most integrator steps one simulation takes (1e7 RK4 steps of a 7-joint arm: minutes). A 1e9 s
+// gap between two rows, or --step 1e-300, is refused before integrating.
+constexpr double kMaxSteps = 1e7;
+
+// Largest integrator step in a sample interval of this length.
+double maxStep(const SimulationOptions& options, double interval) {
+  return options.step_s > 0.0 ? options.step_s : std::min(kDefaultMaxStep, interval / kMinStepsPerInterval);
+}
+
 // The first sample must be the mission's start state to this tolerance (rad, m; rad/s, m/s).
 constexpr double kStartTolerance = 1e-6;
 // Task ends may lie this far past the last sample (the planner rounds the sample count).
@@ -304,8 +313,7 @@ SimulationReport Simulator::run(const FreeFloatingState& start) {
     const TrajectorySample &a = S[k], &b = S[k + 1];
     const double interval = b.t - a.t;
     measureWheelTorque(a, b);
-    const double max_step = options_.step_s > 0.0 ? options_.step_s
-                                                   : std::min(kDefaultMaxStep, interval / kMinStepsPerInterval);
+    const double max_step = maxStep(options_, interval);
     double t = a.t;
     // Segments end at task ends inside the interval and at its end.
     while (t < b.t) {
@@ -313,8 +321,8 @@ SimulationReport Simulator::run(const FreeFloatingState& start) {
       const double stop = at_task_end ? ends[next_end].first : b.t;
       const double length = stop - t;
       if (length > 0.0) {
-        const int m = std::max(1, static_cast<int>(std::ceil(length / max_step - 1e-9)));
-        for (int i = 0; i < m; ++i) step(a, b, t + i * (length / m), length / m);
+        const auto m = static_cast<std::size_t>(std::max(1.0, std::ceil(length / max_step - 1e-9)));
+        for (std::size_t i = 0; i < m; ++i) step(a, b, t + static_cast<double>(i) * (length / m), length / m);
       }
       t = stop;
       if (at_task_end) evaluateTask(ends[next_end++].second, stop);
@@ -367,6 +375,17 @@ SimulationReport simulateTrajectory(const Mission& mission, const RobotModel& mo
   if (!(options.servo_bandwidth_rad_s >= 0.0) || !std::isfinite(options.servo_bandwidth_rad_s))
     throw std::invalid_argument("simulateTrajectory: servo_bandwidth_rad_s must be >= 0, got " +
                                 numberText(options.servo_bandwidth_rad_s));
+  // The steps run() takes, at most: each interval's, plus one segment per task end.
+  double steps = static_cast<double>(mission.tasks.size());
+  for (std::size_t k = 0; k + 1 < tr.samples.size(); ++k) {
+    const double interval = tr.samples[k + 1].t - tr.samples[k].t;
+    steps += std::ceil(interval / maxStep(options, interval));
+  }
+  if (steps > kMaxSteps)
+    throw InputError(source, "", "simulating it needs " + numberText(static_cast<double>(steps)) +
+                                     " integrator steps (" + numberText(tr.samples.back().t - tr.samples.front().t) +
+                                     " s of samples); rnsplan takes at most " + numberText(kMaxSteps) +
+                                     ": give a larger --step, or check the t column");
 
   FreeFloatingState start;
   start.q = Eigen::VectorXd::Zero(model.numJoints());

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <vector>
 
 #include "dynamics/crba.hpp"
 #include "dynamics/rns.hpp"
@@ -113,6 +114,7 @@ std::string robotFactsText(const nlohmann::json& f) {
 Eigen::VectorXd parseJointAssignments(const RobotModel& model, const std::string& text,
                                       const std::string& source) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.numJoints());
+  std::vector<bool> given(static_cast<std::size_t>(model.numJoints()), false);
   std::stringstream items(text);
   std::string item;
   while (std::getline(items, item, ',')) {
@@ -125,6 +127,9 @@ Eigen::VectorXd parseJointAssignments(const RobotModel& model, const std::string
     if (!j)
       throw InputError(source, "\"" + item + "\"", "no joint \"" + name + "\" in robot \"" + model.name() +
                                                        "\" (joints: " + joinNames(model.jointNames()) + ")");
+    if (given[static_cast<std::size_t>(*j)])
+      throw InputError(source, "\"" + item + "\"", "joint \"" + name + "\" is given twice; give each joint once");
+    given[static_cast<std::size_t>(*j)] = true;
     std::size_t used = 0;
     double v = NAN;
     try {

@@ -1,6 +1,7 @@
 // `rnsplan simulate MISSION.json TRAJECTORY.csv [--step S] [--json]`: the independent dynamic
 // check of a trajectory (planners/trajectory_simulation.hpp), printed as a report.
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -8,6 +9,8 @@
 
 #include "cli/commands.hpp"
 #include "mission/mission.hpp"
+#include "model/errors.hpp"
+#include "model/limits.hpp"
 #include "planners/mission_planner.hpp"
 #include "planners/trajectory_simulation.hpp"
 #include "trajectory/csv_reader.hpp"
@@ -22,6 +25,25 @@ struct SimulateOptions {
   double servo = SimulationOptions::kDefaultServoBandwidth;
   bool json = false;
 };
+
+// Bounds of the options: the step at least the CSV's finest sample spacing, at most 1 s; the
+// servo at most 1000 rad/s, so that w h <= 1 at the default step (<= 1 ms), well inside RK4's
+// stability bound (w h < 2.8).
+constexpr double kMinStep = 1e-6, kMaxStep = 1.0, kMaxServo = 1e3;
+
+// A finite number in [lo, hi]. CLI11's PositiveNumber lets "nan" through (every comparison with
+// NaN is false), and the engine then fails as an internal error.
+CLI::Validator finiteIn(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !(v >= lo && v <= hi))
+          return text + " is not a number in [" + shortNumber(lo) + ", " + shortNumber(hi) + "]";
+        return "";
+      },
+      "in [" + shortNumber(lo) + ", " + shortNumber(hi) + "]");
+}
 
 std::string failedLimits(const SimulationReport& r) {
   std::string out;
@@ -99,6 +121,10 @@ int runSimulate(const SimulateOptions& opt) {
     checkTaskSpans(mission, file.trajectory, spans, spans_path.string());
     file.trajectory.tasks = spans;
   }
+  if (opt.step > 0.0 && opt.servo * opt.step > 1.0)
+    throw InputError("--servo", "", shortNumber(opt.servo) + " rad/s at --step " + shortNumber(opt.step) +
+                                        " s: w h = " + shortNumber(opt.servo * opt.step) +
+                                        " must be at most 1 (RK4 of the servo is unstable beyond ~2.8)");
   SimulationOptions options;
   options.step_s = opt.step;
   options.servo_bandwidth_rad_s = opt.servo;
@@ -131,11 +157,11 @@ void setupSimulate(CLI::App& app, int& exit_code) {
   sub->add_option("mission", opt->mission, "mission file (JSON, format 1)")->required();
   sub->add_option("trajectory", opt->trajectory, "trajectory CSV (e.g. out/<mission>/trajectory.csv)")->required();
   sub->add_option("--step", opt->step, "largest integrator step in s (default: min(sample interval / 10, 1 ms))")
-      ->check(CLI::PositiveNumber);
+      ->check(finiteIn(kMinStep, kMaxStep));
   sub->add_option("--servo", opt->servo,
                   "joint servo natural frequency in rad/s, 0 = replay the torques open loop (default " +
                       std::to_string(static_cast<int>(SimulationOptions::kDefaultServoBandwidth)) + ")")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteIn(0.0, kMaxServo));
   sub->add_flag("--json", opt->json, "print the report as JSON");
   sub->callback([opt, &exit_code] { exit_code = runSimulate(*opt); });
 }

@@ -4,12 +4,14 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "mission/mission.hpp"
 #include "model/errors.hpp"
+#include "model/input_file.hpp"
+#include "model/limits.hpp"
 #include "model/robot_model.hpp"
 
 namespace rnsplan {
@@ -18,6 +20,8 @@ namespace {
 // A unit quaternion written with %.12g is off by ~1e-12; a norm further than this from 1 is a
 // wrong column, not rounding.
 constexpr double kQuaternionNormTolerance = 1e-6;
+// A component of a unit quaternion (with the slack above); the norm is checked per row.
+constexpr NumberRange kQuaternionComponent{-1.1, 1.1, "", "a component of a unit quaternion"};
 
 const char* const kBaseColumns[] = {"base.x", "base.y", "base.z", "base.qw", "base.qx", "base.qy", "base.qz"};
 
@@ -107,7 +111,9 @@ std::vector<Column> parseHeader(const std::string& header, const std::string& so
 
 TrajectoryFile parseTrajectoryCsv(const std::string& text, const std::string& source,
                                   const std::vector<std::string>& joint_names) {
-  std::istringstream in(text);
+  // A UTF-8 byte-order mark before the header is dropped, as the mission parser (nlohmann) does.
+  const std::string kBom = "\xEF\xBB\xBF";
+  std::istringstream in(text.compare(0, kBom.size(), kBom) == 0 ? text.substr(kBom.size()) : text);
   std::string line;
   std::size_t line_no = 1;
   if (!std::getline(in, line) || trim(line).empty())
@@ -133,6 +139,13 @@ TrajectoryFile parseTrajectoryCsv(const std::string& text, const std::string& so
     double base[7] = {0, 0, 0, 1, 0, 0, 0};
     for (std::size_t c = 0; c < cells.size(); ++c) {
       const double v = parseCell(cells[c], source, line_no, names[c]);
+      // Huge values would reach FCL (whose GJK aborts the process on them) and the dynamics.
+      const NumberRange& range = columns[c].kind == Column::Kind::Time       ? limits::kSampleTime
+                                 : columns[c].kind == Column::Kind::Position ? limits::kJointPosition
+                                 : columns[c].kind == Column::Kind::Rate     ? limits::kJointRate
+                                 : columns[c].index < 3                      ? limits::kCoordinate
+                                                                             : kQuaternionComponent;
+      if (!range.contains(v)) throw InputError(source, place(line_no, names[c]), outOfRange(v, range));
       switch (columns[c].kind) {
         case Column::Kind::Time: s.t = v; break;
         case Column::Kind::Position: s.q(columns[c].index) = v; break;
@@ -146,6 +159,11 @@ TrajectoryFile parseTrajectoryCsv(const std::string& text, const std::string& so
       os << "t = " << s.t << " does not increase (the previous row has t = " << tr.samples.back().t << ")";
       throw InputError(source, place(line_no, "t"), os.str());
     }
+    if (!tr.samples.empty() && s.t - tr.samples.back().t < limits::kMinSampleSpacing)
+      throw InputError(source, place(line_no, "t"),
+                       "t = " + shortNumber(s.t) + " s is only " + shortNumber(s.t - tr.samples.back().t) +
+                           " s after the previous row; samples must be at least " +
+                           shortNumber(limits::kMinSampleSpacing) + " s apart (the finest integrator step)");
     s.p_IB = Eigen::Vector3d(base[0], base[1], base[2]);
     const Eigen::Quaterniond quat(base[3], base[4], base[5], base[6]);
     if (std::abs(quat.norm() - 1.0) > kQuaternionNormTolerance) {
@@ -166,19 +184,15 @@ TrajectoryFile parseTrajectoryCsv(const std::string& text, const std::string& so
 }
 
 TrajectoryFile readTrajectoryCsv(const std::string& path, const std::vector<std::string>& joint_names) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot read the trajectory file (does it exist?)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseTrajectoryCsv(text.str(), path, joint_names);
+  return parseTrajectoryCsv(readInputFile(path, "trajectory file"), path, joint_names);
 }
 
 std::vector<TaskSpan> readTaskSpans(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot read the file");
+  const std::string text = readInputFile(path, "task-span file (trajectory.json)");
+  checkJsonText(text, path);
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(in);
+    doc = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(path, "", std::string("not valid JSON: ") + e.what());
   }
