@@ -12,6 +12,10 @@ constexpr int kExitFailed = 1;
 constexpr int kExitInvalidInput = 2;
 constexpr int kExitInternalError = 3;
 
+// A CLI11 check: a finite number in [lo, hi]. CLI11's PositiveNumber lets "nan" through (every
+// comparison with NaN is false), which the run functions then fail on as an internal error.
+CLI::Validator finiteIn(double lo, double hi);
+
 // Each setup adds its subcommand to app; when that subcommand runs, exit_code receives the
 // result of its run function.
 void setupInspect(CLI::App& app, int& exit_code);

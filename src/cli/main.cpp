@@ -1,8 +1,22 @@
 // Entry point of `rnsplan`: wires the subcommands and maps failures to exit codes.
+#include <cstdlib>
 #include <iostream>
 
 #include "cli/commands.hpp"
 #include "model/errors.hpp"
+#include "model/limits.hpp"
+
+CLI::Validator rnsplan::cli::finiteIn(double lo, double hi) {
+  const std::string range = "[" + rnsplan::shortNumber(lo) + ", " + rnsplan::shortNumber(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !(v >= lo && v <= hi)) return text + " is not a number in " + range;
+        return "";
+      },
+      "in " + range);
+}
 
 int main(int argc, char** argv) {
   using namespace rnsplan::cli;

@@ -101,7 +101,7 @@ void setupPlan(CLI::App& app, int& exit_code) {
   sub->add_option("-o,--output", opt->out_dir, "output folder (default out/<mission name>/)");
   sub->add_option("--seed", opt->seed, "random seed, overrides planner.seed (same seed, same output)");
   sub->add_option("--time-limit", opt->time_limit, "safety cap per task in seconds, overrides planner.time_limit_s")
-      ->check(CLI::PositiveNumber);
+      ->check(finiteIn(1e-3, 1e6));
   sub->add_flag("-q,--quiet", opt->quiet, "print nothing but errors");
   sub->callback([opt, &exit_code] { exit_code = runPlan(*opt); });
 }

@@ -39,6 +39,7 @@
 #include "cli/commands.hpp"
 #include "mission/mission.hpp"
 #include "model/errors.hpp"
+#include "model/input_file.hpp"
 #include "trajectory/export.hpp"
 
 extern char** environ;
@@ -78,10 +79,16 @@ struct MissionFile {
 // A mission file is a JSON object with an "rnsplan" key at the top (any value: the parser then
 // rejects an unsupported version instead of the file being skipped). A file that is not JSON at
 // all counts too, so that a mission with a syntax error fails instead of dropping out of the
-// suite unnoticed.
+// suite unnoticed; so does one that is unreadable or nested too deep to parse safely.
 bool isMissionFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  const json doc = json::parse(in, nullptr, /*allow_exceptions=*/false);
+  std::string text;
+  try {
+    text = readInputFile(path.string(), "mission file");
+    checkJsonText(text, path.string());
+  } catch (const InputError&) {
+    return true;  // parseMissionFile says why
+  }
+  const json doc = json::parse(text, nullptr, /*allow_exceptions=*/false);
   return doc.is_discarded() || (doc.is_object() && doc.contains("rnsplan"));
 }
 

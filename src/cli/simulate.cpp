@@ -1,7 +1,6 @@
 // `rnsplan simulate MISSION.json TRAJECTORY.csv [--step S] [--json]`: the independent dynamic
 // check of a trajectory (planners/trajectory_simulation.hpp), printed as a report.
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -30,20 +29,6 @@ struct SimulateOptions {
 // servo at most 1000 rad/s, so that w h <= 1 at the default step (<= 1 ms), well inside RK4's
 // stability bound (w h < 2.8).
 constexpr double kMinStep = 1e-6, kMaxStep = 1.0, kMaxServo = 1e3;
-
-// A finite number in [lo, hi]. CLI11's PositiveNumber lets "nan" through (every comparison with
-// NaN is false), and the engine then fails as an internal error.
-CLI::Validator finiteIn(double lo, double hi) {
-  return CLI::Validator(
-      [lo, hi](std::string& text) -> std::string {
-        char* end = nullptr;
-        const double v = std::strtod(text.c_str(), &end);
-        if (end == text.c_str() || *end != '\0' || !(v >= lo && v <= hi))
-          return text + " is not a number in [" + shortNumber(lo) + ", " + shortNumber(hi) + "]";
-        return "";
-      },
-      "in [" + shortNumber(lo) + ", " + shortNumber(hi) + "]");
-}
 
 std::string failedLimits(const SimulationReport& r) {
   std::string out;

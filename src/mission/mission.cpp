@@ -308,11 +308,11 @@ class Reader {
     std::error_code ec;
     const fs::file_status status = fs::status(resolved, ec);
     if (fs::is_directory(status))
-      fail(pointer, what + " " + quote(written) + " is a folder (" + quotePath(resolved.string()) + "); expected a file");
+      fail(pointer, what + " " + quotePath(written) + " is a folder (" + quotePath(resolved.string()) + "); expected a file");
     if (fs::exists(status) && !fs::is_regular_file(status))
-      fail(pointer, what + " " + quote(written) + " is not a regular file (a device, FIFO or socket)");
+      fail(pointer, what + " " + quotePath(written) + " is not a regular file (a device, FIFO or socket)");
     if (!fs::is_regular_file(status))
-      fail(pointer, what + " " + quote(written) + " not found (looked for " +
+      fail(pointer, what + " " + quotePath(written) + " not found (looked for " +
                         quotePath(resolved.string()) + "; paths are relative to the mission file)");
     return resolved.string();
   }
@@ -343,8 +343,7 @@ Mission::Robot parseRobot(const Reader& r, const json& j, const std::string& p) 
                                              r.string(pair[1], child(pi, 1), "link name"));
     }
   }
-  if (const json* v = Reader::find(j, "padding_m"))
-  {
+  if (const json* v = Reader::find(j, "padding_m")) {
     robot.padding_m = r.nonNegative(*v, child(p, "padding_m"), "m");
     if (robot.padding_m != 0.0 && !limits::kPadding.contains(robot.padding_m))
       r.fail(child(p, "padding_m"), outOfRange(robot.padding_m, limits::kPadding));

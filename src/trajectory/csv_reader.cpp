@@ -193,7 +193,7 @@ std::vector<TaskSpan> readTaskSpans(const std::string& path) {
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // a syntax error, or a number beyond a double
     throw InputError(path, "", std::string("not valid JSON: ") + e.what());
   }
   if (!doc.is_object() || !doc.contains("tasks") || !doc["tasks"].is_array())
