@@ -87,8 +87,11 @@ if(RNSPLAN_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  file(GLOB RNSPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*.cpp)
+  # tests/*.cpp and the hostile-input corpus tests/hostile/*.cpp (tests/malloc/ is its own program).
+  file(GLOB RNSPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*.cpp
+                                                   ${PROJECT_SOURCE_DIR}/tests/hostile/*.cpp)
   add_executable(rnsplan_tests ${RNSPLAN_TEST_SOURCES})
+  target_include_directories(rnsplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(rnsplan_tests PRIVATE rnsplan::core GTest::gtest GTest::gtest_main)
   target_compile_options(rnsplan_tests PRIVATE ${RNSPLAN_WARNINGS})
   target_compile_definitions(rnsplan_tests PRIVATE

@@ -711,7 +711,7 @@ TEST(CollisionMeshes, StlReadersAgreeAndMeshDistanceIsExact) {
     ADD_FAILURE() << "a missing link mesh was accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), (dir / "missing.stl").string() + ": mesh of link \"base\" (m.urdf): cannot read the "
-                                                                      "mesh file (check the path)");
+                                                                      "mesh file: no such file (check the path)");
   }
   std::ofstream(dir / "part.dae") << "<COLLADA/>";
   EXPECT_NE(message((dir / "part.dae").string()).find("unsupported mesh format \".dae\""), std::string::npos);

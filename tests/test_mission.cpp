@@ -407,11 +407,11 @@ TEST_F(MissionTest, FormatErrorsNameThePointerAndTheFix) {
        "/tasks/1/tolerance/joint_rad", {"must be positive (rad, m for prismatic joints)"}},
       {"negative padding", [](json& d) { set(d, "/robot/padding_m", -0.01); }, "/robot/padding_m",
        {"must not be negative (m)", "-0.01"}},
-      {"negative dt", [](json& d) { set(d, "/output/dt", -0.01); }, "/output/dt", {"must be positive (s)"}},
+      {"negative dt", [](json& d) { set(d, "/output/dt", -0.01); }, "/output/dt", {"-0.01 s is outside the allowed range, [0.001, 1] s"}},
       {"negative expectation", [](json& d) { set(d, "/expect/clearance_m_min", -1); },
        "/expect/clearance_m_min", {"must not be negative (m)"}},
       {"velocity scale above 1", [](json& d) { set(d, "/limits/joint_velocity_scale", 1.5); },
-       "/limits/joint_velocity_scale", {"at most 1", "1.5"}},
+       "/limits/joint_velocity_scale", {"1.5 is outside the allowed range, [0.0001, 1]"}},
       {"duplicate task names", [](json& d) { set(d, "/tasks/1/name", "pre-grasp"); }, "/tasks/1/name",
        {"task name \"pre-grasp\"", "already used by /tasks/0", "unique"}},
       {"duplicate obstacle names", [](json& d) { set(d, "/environment/2/name", "target"); },
@@ -450,7 +450,7 @@ TEST_F(MissionTest, FormatErrorsNameThePointerAndTheFix) {
       {"no shape", [](json& d) { erase(d, "/environment/1", "sphere"); }, "/environment/1",
        {"no shape", "exactly one of box"}},
       {"non-positive box edge", [](json& d) { set(d, "/environment/0/box/2", 0); }, "/environment/0/box/2",
-       {"must be positive (full edge lengths, m)"}},
+       {"0 m is outside the allowed range, [1e-06, 10000] m"}},
       {"goal with joints and link", [](json& d) { set(d, "/tasks/0/goal/joints", {{"arm_j1", 0}}); },
        "/tasks/0/goal", {"both \"joints\" and \"link\""}},
       {"link goal without xyz", [](json& d) { erase(d, "/tasks/0/goal", "xyz"); }, "/tasks/0/goal",
@@ -605,7 +605,7 @@ TEST_F(MissionTest, OverflowingNumbersAreNotFinite) {
 
 TEST_F(MissionTest, MissingOrUnreadableMissionFile) {
   const std::string missing = (dir_ / "absent.json").string();
-  EXPECT_EQ(errorOf([&] { parseMissionFile(missing); }), missing + ": no such mission file");
+  EXPECT_EQ(errorOf([&] { parseMissionFile(missing); }), missing + ": cannot read the mission file: no such file (check the path)");
   EXPECT_NE(errorOf([&] { parseMissionFile(dir_.string()); }).find("is a folder"), std::string::npos);
 }
 

@@ -3,11 +3,9 @@
 // missions/planar3-reach.json with an absolute URDF path and a changed expect block), the JUnit
 // XML, skipping of non-mission JSON, and that -j 2 gives the verdicts and trajectories of -j 1.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -16,27 +14,16 @@
 #include <string>
 #include <vector>
 
+#include "cli_run.hpp"
+
 namespace rnsplan {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-CliRun runCli(const std::string& args) {
-  CliRun r;
-  std::FILE* p = ::popen((std::string(RNSPLAN_CLI) + " " + args + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.output.append(buf, n);
-  const int status = ::pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using test::CliRun;
+using test::runCli;
 
 std::string readFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -147,18 +134,18 @@ bool wellFormedXml(const std::string& xml, std::string& why) {
 TEST_F(Regress, PassingMissionExitsZeroAndSaysPass) {
   writeMission("suite/reach.json", "reach-ok");
   const CliRun r = regress((dir_ / "suite").string());
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(verdicts(r.output)["reach-ok"], "PASS") << r.output;
-  EXPECT_NE(r.output.find("1 mission: 1 passed, 0 failed"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exit_code, 0) << r.output();
+  EXPECT_EQ(verdicts(r.output())["reach-ok"], "PASS") << r.output();
+  EXPECT_NE(r.output().find("1 mission: 1 passed, 0 failed"), std::string::npos) << r.output();
 }
 
 TEST_F(Regress, UnmeetableExpectationFailsAndIsNamed) {
   writeMission("suite/reach.json", "reach-too-close", json{{"solved", true}, {"clearance_m_min", 100}});
   const CliRun r = regress((dir_ / "suite").string());
-  EXPECT_EQ(r.exit_code, 1) << r.output;
-  const std::string verdict = verdicts(r.output)["reach-too-close"];
-  EXPECT_EQ(verdict.rfind("FAIL clearance_m_min: ", 0), 0u) << r.output;
-  EXPECT_NE(verdict.find(" < 100"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exit_code, 1) << r.output();
+  const std::string verdict = verdicts(r.output())["reach-too-close"];
+  EXPECT_EQ(verdict.rfind("FAIL clearance_m_min: ", 0), 0u) << r.output();
+  EXPECT_NE(verdict.find(" < 100"), std::string::npos) << r.output();
 }
 
 TEST_F(Regress, JUnitXmlHasOneTestcasePerMissionAndAFailure) {
@@ -166,7 +153,7 @@ TEST_F(Regress, JUnitXmlHasOneTestcasePerMissionAndAFailure) {
   writeMission("suite/b-fail.json", "reach-quick", json{{"duration_s_max", 0.5}});
   const fs::path xml_file = dir_ / "junit.xml";
   const CliRun r = regress((dir_ / "suite").string() + " --junit " + xml_file.string());
-  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_EQ(r.exit_code, 1) << r.output();
   const std::string xml = readFile(xml_file);
   std::string why;
   EXPECT_TRUE(wellFormedXml(xml, why)) << why << "\n" << xml;
@@ -186,10 +173,10 @@ TEST_F(Regress, InvalidMissionIsAnErrorInTheSuite) {
   writeFile(dir_ / "suite" / "b-bad.json", bad.dump(2));
   const fs::path xml_file = dir_ / "junit.xml";
   const CliRun r = regress((dir_ / "suite").string() + " --junit " + xml_file.string());
-  EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_EQ(verdicts(r.output)["reach-ok"], "PASS") << r.output;
-  EXPECT_NE(verdicts(r.output)["reach-bad"].find("invalid: "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("no_such_link"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exit_code, 1) << r.output();
+  EXPECT_EQ(verdicts(r.output())["reach-ok"], "PASS") << r.output();
+  EXPECT_NE(verdicts(r.output())["reach-bad"].find("invalid: "), std::string::npos) << r.output();
+  EXPECT_NE(r.output().find("no_such_link"), std::string::npos) << r.output();
   const std::string xml = readFile(xml_file);
   std::string why;
   EXPECT_TRUE(wellFormedXml(xml, why)) << why << "\n" << xml;
@@ -202,24 +189,24 @@ TEST_F(Regress, NonMissionJsonInAFolderIsSkipped) {
   writeFile(dir_ / "suite" / "list.json", "[1, 2, 3]");
   writeFile(dir_ / "suite" / "notes.txt", "not JSON at all");
   const CliRun r = regress((dir_ / "suite").string());
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(verdicts(r.output).size(), 1u) << r.output;
-  EXPECT_NE(r.output.find("1 mission: 1 passed"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exit_code, 0) << r.output();
+  EXPECT_EQ(verdicts(r.output()).size(), 1u) << r.output();
+  EXPECT_NE(r.output().find("1 mission: 1 passed"), std::string::npos) << r.output();
 }
 
 TEST_F(Regress, BadPathsAreInvalidInput) {
   const CliRun missing = regress((dir_ / "no-such-folder").string());
-  EXPECT_EQ(missing.exit_code, 2) << missing.output;
-  EXPECT_NE(missing.output.find("no such file or folder"), std::string::npos) << missing.output;
+  EXPECT_EQ(missing.exit_code, 2) << missing.output();
+  EXPECT_NE(missing.output().find("no such file or folder"), std::string::npos) << missing.output();
 
   writeFile(dir_ / "empty" / "settings.json", R"({"editor": 1})");
   const CliRun empty = regress((dir_ / "empty").string());
-  EXPECT_EQ(empty.exit_code, 2) << empty.output;
-  EXPECT_NE(empty.output.find("no mission files"), std::string::npos) << empty.output;
+  EXPECT_EQ(empty.exit_code, 2) << empty.output();
+  EXPECT_NE(empty.output().find("no mission files"), std::string::npos) << empty.output();
 
   const CliRun not_mission = regress((dir_ / "empty" / "settings.json").string());
-  EXPECT_EQ(not_mission.exit_code, 2) << not_mission.output;
-  EXPECT_NE(not_mission.output.find("not a mission file"), std::string::npos) << not_mission.output;
+  EXPECT_EQ(not_mission.exit_code, 2) << not_mission.output();
+  EXPECT_NE(not_mission.output().find("not a mission file"), std::string::npos) << not_mission.output();
 }
 
 TEST_F(Regress, ParallelRunsGiveTheSameVerdictsAndTrajectories) {
@@ -230,11 +217,11 @@ TEST_F(Regress, ParallelRunsGiveTheSameVerdictsAndTrajectories) {
   writeFile(dir_ / "suite" / "c.json", seeded.dump(2));
   const CliRun serial = regress((dir_ / "suite").string() + " -j 1", "out1");
   const CliRun parallel = regress((dir_ / "suite").string() + " -j 2", "out2");
-  EXPECT_EQ(serial.exit_code, 1) << serial.output;
-  EXPECT_EQ(parallel.exit_code, serial.exit_code) << parallel.output;
-  const auto v1 = verdicts(serial.output), v2 = verdicts(parallel.output);
-  EXPECT_EQ(v1.size(), 3u) << serial.output;
-  EXPECT_EQ(v1, v2) << serial.output << "\n" << parallel.output;
+  EXPECT_EQ(serial.exit_code, 1) << serial.output();
+  EXPECT_EQ(parallel.exit_code, serial.exit_code) << parallel.output();
+  const auto v1 = verdicts(serial.output()), v2 = verdicts(parallel.output());
+  EXPECT_EQ(v1.size(), 3u) << serial.output();
+  EXPECT_EQ(v1, v2) << serial.output() << "\n" << parallel.output();
   for (const char* m : {"a", "b", "c"}) {
     SCOPED_TRACE(m);
     const std::string csv = readFile(dir_ / "out1" / m / "trajectory.csv");

@@ -6,11 +6,8 @@
 // holds a replay that diverges open loop; malformed CSV and trajectory.json files give
 // InputError naming file, line and column.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -27,6 +24,7 @@
 #include "planners/trajectory_simulation.hpp"
 #include "trajectory/csv_reader.hpp"
 #include "trajectory/time_parametrization.hpp"
+#include "cli_run.hpp"
 
 namespace rnsplan {
 namespace {
@@ -36,32 +34,8 @@ using nlohmann::json;
 
 const std::string kSource = RNSPLAN_SOURCE_DIR;
 
-// A fresh folder per test, removed afterwards.
-class TempDir {
- public:
-  explicit TempDir(const std::string& name)
-      : path_(fs::temp_directory_path() / ("rnsplan_simulate_" + name + "_" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-  std::string file(const std::string& name, const std::string& text) const {
-    const fs::path p = path_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-
- private:
-  fs::path path_;
-};
-
-// Runs the rnsplan executable with stdout and stderr into files; returns its exit code.
-int runCli(const std::string& args, const fs::path& out, const fs::path& err) {
-  const std::string cmd = std::string(RNSPLAN_CLI) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test::runCli;
+using test::TempDir;
 
 std::string readText(const fs::path& p) {
   std::ifstream in(p);
@@ -116,14 +90,12 @@ TEST_P(PlannedTrajectory, SimulatesReactionlessWithinTheMissionsLimits) {
   const std::string name = GetParam();
   const TempDir dir(name);
   const std::string mission = kSource + "/missions/" + name + ".json";
-  ASSERT_EQ(runCli("plan " + mission + " -o " + dir.path().string() + " --quiet", dir.path() / "plan.out",
-                   dir.path() / "plan.err"),
-            0)
-      << readText(dir.path() / "plan.err");
+  const test::CliRun planned = runCli("plan " + mission + " -o " + dir.path().string() + " --quiet");
+  ASSERT_EQ(planned.exit_code, 0) << planned.err;
   const std::string args = "simulate " + mission + " " + (dir.path() / "trajectory.csv").string() + " --json";
-  const int code = runCli(args, dir.path() / "sim.json", dir.path() / "sim.err");
-  EXPECT_EQ(code, 0) << readText(dir.path() / "sim.json") << readText(dir.path() / "sim.err");
-  const json r = json::parse(readText(dir.path() / "sim.json"));
+  const test::CliRun simulated = runCli(args);
+  EXPECT_EQ(simulated.exit_code, 0) << simulated.output();
+  const json r = json::parse(simulated.out);
   EXPECT_TRUE(r["within_limits"].get<bool>());
   EXPECT_TRUE(r["task_spans"].get<bool>());
   EXPECT_LT(r["attitude_error_rad_max"].get<double>(), 1e-6);
@@ -153,15 +125,15 @@ TEST_P(PlannedTrajectory, SimulatesReactionlessWithinTheMissionsLimits) {
     tight["robot"]["urdf"] = (fs::path(mission).parent_path() / tight["robot"]["urdf"].get<std::string>()).string();
     tight["expect"]["wheel_torque_fraction_max"] = 0.5 * simulated;
     std::ofstream(dir.path() / "tight.json") << tight.dump();
-    EXPECT_EQ(runCli("simulate " + (dir.path() / "tight.json").string() + " " + (dir.path() / "trajectory.csv").string(),
-                     dir.path() / "tight.out", dir.path() / "tight.err"),
-              1);
-    EXPECT_NE(readText(dir.path() / "tight.out").find("wheel torque fraction max"), std::string::npos);
+    const test::CliRun tight_run =
+        runCli("simulate " + (dir.path() / "tight.json").string() + " " + (dir.path() / "trajectory.csv").string());
+    EXPECT_EQ(tight_run.exit_code, 1);
+    EXPECT_NE(tight_run.out.find("wheel torque fraction max"), std::string::npos);
   }
 
-  EXPECT_EQ(runCli(args + " --servo 0", dir.path() / "open.json", dir.path() / "open.err"), 0)
-      << readText(dir.path() / "open.json");
-  const json open = json::parse(readText(dir.path() / "open.json"));
+  const test::CliRun open_run = runCli(args + " --servo 0");
+  EXPECT_EQ(open_run.exit_code, 0) << open_run.output();
+  const json open = json::parse(open_run.out);
   EXPECT_LT(open["attitude_error_rad_max"].get<double>(), 1e-6);
   EXPECT_LT(open["tracking_error_max"].get<double>(), 1e-5);
   EXPECT_EQ(open["servo_torque_max"].get<double>(), 0.0);
@@ -271,8 +243,9 @@ TEST(SimulateNonReactionless, SingleJointSwingRotatesTheBaseByTheClosedFormAngle
   for (const LimitCheck& c : r.checks) EXPECT_EQ(c.passed, c.what != "attitude error max") << c.what;
 
   // The CLI: exit 1 and the failed limit named.
-  EXPECT_EQ(runCli("simulate " + mission_path + " " + csv, dir.path() / "out", dir.path() / "err"), 1);
-  const std::string text = readText(dir.path() / "out");
+  const test::CliRun run = runCli("simulate " + mission_path + " " + csv);
+  EXPECT_EQ(run.exit_code, 1);
+  const std::string& text = run.out;
   EXPECT_NE(text.find("OUTSIDE the mission's limits: attitude error max (reaction.attitude_tolerance_rad)"),
             std::string::npos)
       << text;
@@ -299,8 +272,9 @@ TEST(SimulateLimits, SamplesBeyondTheUrdfLimitsFailTheirChecks) {
   for (const LimitCheck& c : r.checks)
     if (!c.passed && c.what.find("(arm_j1)") != std::string::npos) ++failed_limits;
   EXPECT_EQ(failed_limits, 2);
-  EXPECT_EQ(runCli("simulate " + mission_path + " " + csv, dir.path() / "out", dir.path() / "err"), 1);
-  EXPECT_NE(readText(dir.path() / "out").find("joint speed fraction max (arm_j1)"), std::string::npos);
+  const test::CliRun run = runCli("simulate " + mission_path + " " + csv);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.out.find("joint speed fraction max (arm_j1)"), std::string::npos);
 }
 
 // ---- (c), (e): a 3-D joint loop: momentum, and dynamics against kinematics --------------------
@@ -528,9 +502,9 @@ TEST(TrajectoryCsvReader, MissingFileAndCliExitCode) {
   }
   // Invalid input at the CLI: exit 2 and one message naming the file and line.
   const std::string csv = dir.file("bad.csv", "t,q.arm_j1,q.arm_j2,q.arm_j3,dq.arm_j1,dq.arm_j2,dq.arm_j3\n0,0,0,0,0,0,0\n0.1,0,x,0,0,0,0\n");
-  EXPECT_EQ(runCli("simulate " + kSource + "/missions/planar3-reach.json " + csv, dir.path() / "out", dir.path() / "err"), 2);
-  EXPECT_NE(readText(dir.path() / "err").find("bad.csv: line 3, column q.arm_j2: \"x\" is not a number"), std::string::npos)
-      << readText(dir.path() / "err");
+  const test::CliRun run = runCli("simulate " + kSource + "/missions/planar3-reach.json " + csv);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("bad.csv: line 3, column q.arm_j2: \"x\" is not a number"), std::string::npos) << run.err;
 }
 
 TEST(TaskSpanReader, ReadsTasksAndRejectsMalformedOnes) {

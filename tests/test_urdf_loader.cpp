@@ -406,8 +406,7 @@ TEST(UrdfLoader, UnreadableFile) {
   EXPECT_NE(e.find("cannot read"), std::string::npos) << e;
   const std::string dir = std::filesystem::temp_directory_path().string();
   e = inputError([&] { loadUrdfFile(dir); });  // a directory is not a file
-  EXPECT_EQ(e.rfind(dir + ": ", 0), 0u) << e;
-  EXPECT_NE(e.find("cannot read"), std::string::npos) << e;
+  EXPECT_EQ(e, dir + ": is a folder; expected a URDF file");
 }
 
 TEST(UrdfLoader, MalformedXmlNamesTheFileAndTheLine) {
@@ -538,7 +537,7 @@ TEST(UrdfLoader, FloatingAndPlanarJointsAreRefused) {
   }
   // An unknown type is refused by urdfdom; the message names the joint and the type.
   const std::string e = loadError(robot(link("base") + link("l1") + joint("j1", "screw", "base", "l1")));
-  EXPECT_EQ(e.rfind("t.urdf: not a valid URDF", 0), 0u) << e;
+  EXPECT_EQ(e.rfind("t.urdf: joint \"j1\": not a valid URDF", 0), 0u) << e;
   EXPECT_NE(e.find("j1"), std::string::npos) << e;
   EXPECT_NE(e.find("screw"), std::string::npos) << e;
 }
@@ -560,7 +559,7 @@ TEST(UrdfLoader, StructuralErrorsFromUrdfdomNameTheFile) {
   EXPECT_EQ(e.rfind("t.urdf: not a valid URDF", 0), 0u) << e;
   EXPECT_NE(e.find("root"), std::string::npos) << e;
   e = loadError(robot(link("base") + joint("j1", "revolute", "base", "ghost")));
-  EXPECT_EQ(e.rfind("t.urdf: not a valid URDF", 0), 0u) << e;
+  EXPECT_EQ(e.rfind("t.urdf: joint \"j1\": not a valid URDF", 0), 0u) << e;
   EXPECT_NE(e.find("ghost"), std::string::npos) << e;
 }
 

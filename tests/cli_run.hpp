@@ -1,0 +1,38 @@
+// Test helpers shared by the tests that run the rnsplan executable (RNSPLAN_CLI): one run with
+// its exit code, output and peak memory, and a fresh temporary folder per test.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace rnsplan::test {
+
+struct CliRun {
+  int exit_code = -1;    // the exit status, or 128 + the signal that killed it (139: SIGSEGV)
+  std::string out, err;  // stdout, stderr
+  long peak_rss_kb = 0;  // the child's peak resident memory (getrusage), KiB
+  std::string output() const { return out + err; }
+};
+
+// Runs `RNSPLAN_CLI args` through /bin/sh (args are shell words; redirections allowed).
+CliRun runCli(const std::string& args);
+
+// The first line of `text`, without its newline.
+std::string firstLine(const std::string& text);
+
+// A fresh folder rnsplan_<name>_<pid> under the system's temporary folder, removed afterwards.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name);
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  // Writes `text` (bytes as given) to path()/name and returns that path.
+  std::string file(const std::string& name, const std::string& text) const;
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace rnsplan::test
