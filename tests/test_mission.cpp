@@ -407,7 +407,7 @@ TEST_F(MissionTest, FormatErrorsNameThePointerAndTheFix) {
        "/tasks/1/tolerance/joint_rad", {"must be positive (rad, m for prismatic joints)"}},
       {"negative padding", [](json& d) { set(d, "/robot/padding_m", -0.01); }, "/robot/padding_m",
        {"must not be negative (m)", "-0.01"}},
-      {"negative dt", [](json& d) { set(d, "/output/dt", -0.01); }, "/output/dt", {"-0.01 s is outside the allowed range, [0.001, 1] s"}},
+      {"negative dt", [](json& d) { set(d, "/output/dt", -0.01); }, "/output/dt", {"-0.01 s is outside the allowed range, [0.001, 10] s"}},
       {"negative expectation", [](json& d) { set(d, "/expect/clearance_m_min", -1); },
        "/expect/clearance_m_min", {"must not be negative (m)"}},
       {"velocity scale above 1", [](json& d) { set(d, "/limits/joint_velocity_scale", 1.5); },

@@ -77,8 +77,10 @@ inline constexpr NumberRange kVelocityScale{1e-4, 1.0, "", "a fraction of the UR
 inline constexpr NumberRange kJointAcceleration{
     1e-4, kInfinity, "rad/s^2 (m/s^2 for prismatic joints)", "lower, a maneuver takes hours and millions of samples"};
 // Sample period of the exported trajectory.
+// Above, the plan's own check refuses samples too coarse to hold the attitude (a 2 s period
+// on servicer7); the bound keeps a period such as 1e300 s from making a one-row trajectory.
 inline constexpr NumberRange kOutputDt{
-    1e-3, 1.0, "s", "1 kHz is finer than any joint servo needs; beyond 1 s the samples do not resolve the motion"};
+    1e-3, 10.0, "s", "1 kHz is finer than any joint servo needs; a maneuver sampled every 10 s has only a few samples"};
 // Clearance padding, when not 0: the planner spaces its collision checks along a path by at most
 // the padding (planners/mission_planner.cpp), so a padding of 1e-12 m means endless checks.
 inline constexpr NumberRange kPadding{

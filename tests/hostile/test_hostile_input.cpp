@@ -216,7 +216,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         MissionCase{"PaddingTiny", "/robot/padding_m", 1e-300, "1e-300 m is outside the allowed range, [0.0001, 1] m (0 or"},
         MissionCase{"PaddingPico", "/robot/padding_m", 1e-12, "1e-12 m is outside"},
-        MissionCase{"DtHuge", "/output/dt", 1e300, "1e+300 s is outside the allowed range, [0.001, 1] s"},
+        MissionCase{"DtHuge", "/output/dt", 1e300, "1e+300 s is outside the allowed range, [0.001, 10] s"},
         MissionCase{"DtTiny", "/output/dt", 1e-300, "1e-300 s is outside"},
         MissionCase{"DtTenMicroseconds", "/output/dt", 1e-5, "1e-05 s is outside"},
         MissionCase{"AccelerationTiny", "/limits/joint_acceleration_rad_s2", 1e-300,
