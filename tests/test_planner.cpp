@@ -309,14 +309,16 @@ INSTANTIATE_TEST_SUITE_P(Missions, PlannedMission, ::testing::ValuesIn(shippedMi
                          });
 
 TEST(PlanCli, SameSeedGivesIdenticalFilesAndAnotherSeedAnotherPath) {
-  // The mission's propagation budget bounds the search, not the wall clock: a large time limit
-  // keeps the result independent of machine speed (sanitizer builds run ~20x slower).
-  const std::string plan = "plan " + kSource + "/missions/servicer7-reach-handle.json --quiet --time-limit 600";
+  // The mission's work budget bounds the search, not the wall clock: a large time limit keeps
+  // the result independent of machine speed (sanitizer builds run ~20x slower). chain7-reach
+  // needs a search (its goal is not reached by the first goal-directed run from the start), so
+  // the seed shows in the path.
+  const std::string plan = "plan " + kSource + "/missions/scaling/chain7-reach.json --quiet --time-limit 600";
   const std::string a = tempDir("seed_a"), b = tempDir("seed_b"), c = tempDir("seed_c");
   ASSERT_EQ(runCli(plan + " -o " + a + " --seed 5"), 0);
   ASSERT_EQ(runCli(plan + " -o " + b + " --seed 5"), 0);
   ASSERT_EQ(runCli(plan + " -o " + c + " --seed 6"), 0);
-  for (const char* f : {"trajectory.csv", "trajectory.json", "wheels.csv"})
+  for (const char* f : {"trajectory.csv", "trajectory.json"})
     EXPECT_EQ(slurp(a + "/" + f), slurp(b + "/" + f)) << f;
   EXPECT_NE(slurp(a + "/trajectory.csv"), slurp(c + "/trajectory.csv"));
   // report.json differs only in the measured planning times.
