@@ -381,6 +381,7 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
       report.rns_dimension = sys->rnsDimension(scratch, q);
       report.goal_dimension = goal.effectiveDimension(scratch.ws, q);
       report.wheels_used = with_wheels;
+      for (int j : sys->stateJoints()) report.moving_joints.push_back(model.jointName(j));
       report.goal_errors = goal.errors(scratch.ws, q);
       const auto collision_free = [&](const Eigen::VectorXd& qf) { return !inCollision(*scene.world, cws, base, qf); };
       const std::uint32_t seed = mission.planner.seed + static_cast<std::uint32_t>(7919 * t);
@@ -613,6 +614,7 @@ nlohmann::json reportJson(const Mission& mission, const MissionPlan& plan) {
                      {"rns_dimension", r.rns_dimension},
                      {"goal_dimension", r.goal_dimension},
                      {"wheels_used", r.wheels_used},
+                     {"moving_joints", r.moving_joints},
                      {"attitude_error_rad", r.attitude_error_rad},
                      {"baseline_attitude_error_rad", r.baseline_attitude_error_rad},
                      {"clearance_m", finite(r.clearance_m)},

@@ -66,6 +66,7 @@ struct TaskReport {
   bool time_cap_hit = false;
   int rns_dimension = 0, goal_dimension = 0;
   bool wheels_used = false;  // planned with the wheels compensating
+  std::vector<std::string> moving_joints;  // the joints the task's plan moves (driven, then compensating)
   double attitude_error_rad = 0.0;           // plan's own integration over this task
   double baseline_attitude_error_rad = 0.0;  // direct joint interpolation start -> end
   double clearance_m = 0.0;

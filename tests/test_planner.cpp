@@ -401,6 +401,8 @@ TEST(PlanCli, GoalWithMoreDimensionsThanTheRnsIsSearchedNotRefused) {
   const nlohmann::json& task = report["tasks"][0];
   EXPECT_EQ(task["goal_dimension"].get<int>(), 6);
   EXPECT_EQ(task["rns_dimension"].get<int>(), 3);
+  // The report names the joints the plan moves: ETS-VII's six arm joints.
+  EXPECT_EQ(task["moving_joints"].size(), 6u) << task["moving_joints"].dump();
   EXPECT_GT(task["propagations"].get<std::uint64_t>(), 0u);  // it searched
   if (code == 1) {
     const std::string reason = task["reason"].get<std::string>();
