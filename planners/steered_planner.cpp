@@ -227,6 +227,8 @@ struct Context {
       }
       if (sys.pointSpeedBound(moved) < 1e-3 * req.step) break;  // stalled
     }
+    // Stalled inside the tolerance (a singular task direction slows the last millimetres).
+    reached = reached || goalError(nodes.back()) <= 1.0;
     std::vector<SteeredPath> runs(1);
     if (!reached) {
       // Where the controller stalls, the goal has left the distribution: the nearest goal
