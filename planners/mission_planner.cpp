@@ -32,6 +32,11 @@ constexpr double kWheelAngleBound = 1e9;
 // rotor's coupling with the base's motion and the sampled rates' finite differences, so any
 // reader of the samples finds the torque within the limit.
 constexpr double kWheelEffortShare = 0.98;
+// Default work budgets per task (RK4 steps of the field, planner.max_propagations overrides):
+// the control planners' 400 000 steps take ~10 s on one core; the steered search spends
+// steps in the steering solves (a variational step counts 1 + 2 n), 2 000 000 take ~10-15 s.
+constexpr std::uint64_t kControlWorkBudget = 400000;
+constexpr std::uint64_t kSteeredWorkBudget = 2000000;
 // Price of wheel motion in the weighted RNS of "assist" (RnsSystem::drivenField): at 0.1 the
 // arm's own null-space motion is ten times cheaper than handing the same share of reaction to
 // the wheels, so the wheels take only what the arm would need loops for.
@@ -365,8 +370,8 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
       plan.tasks.push_back(report);
       continue;
     }
-    const std::uint64_t budget = mission.planner.max_propagations.value_or(
-        steered ? SteeredPlanRequest{}.max_work : TaskPlanRequest{}.max_propagations);
+    const std::uint64_t budget =
+        mission.planner.max_propagations.value_or(steered ? kSteeredWorkBudget : kControlWorkBudget);
     const Eigen::VectorXd q_task_start = q;
     std::vector<std::string> reasons;
     {
@@ -383,25 +388,23 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
       report.wheels_used = with_wheels;
       for (int j : sys->stateJoints()) report.moving_joints.push_back(model.jointName(j));
       report.goal_errors = goal.errors(scratch.ws, q);
-      const auto collision_free = [&](const Eigen::VectorXd& qf) { return !inCollision(*scene.world, cws, base, qf); };
-      const std::uint32_t seed = mission.planner.seed + static_cast<std::uint32_t>(7919 * t);
-      std::function<void(const SearchProgress&)> progress;
-      if (options.progress) progress = [&](const SearchProgress& p) { options.progress(task.name, p); };
+      SearchRequest search;
+      search.system = sys.get();
+      search.goal = &goal;
+      search.collision_free = [&](const Eigen::VectorXd& qf) { return !inCollision(*scene.world, cws, base, qf); };
+      search.seed = mission.planner.seed + static_cast<std::uint32_t>(7919 * t);
+      search.max_work = budget;
+      search.time_limit_s = mission.planner.time_limit_s;
+      search.step = step;
+      search.interrupt = options.interrupt;
+      if (options.progress) search.progress = [&](const SearchProgress& p) { options.progress(task.name, p); };
       std::vector<PathPiece> pieces;
       bool found_path = false, interrupted = false;
       std::string reason;
       if (steered) {
         SteeredPlanRequest req;
-        req.system = sys.get();
-        req.goal = &goal;
+        static_cast<SearchRequest&>(req) = search;
         req.start = sys->statePart(q).head(sys->numDriven());
-        req.collision_free = collision_free;
-        req.seed = seed;
-        req.max_work = budget;
-        req.time_limit_s = mission.planner.time_limit_s;
-        req.step = step;
-        req.interrupt = options.interrupt;
-        req.progress = progress;
         const SteeredPlanResult found = planTaskSteered(req);
         report.planning_time_s = found.planning_time_s;
         report.propagations = found.work;
@@ -410,17 +413,9 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
         if (found.solved) pieces = steeredPieces(*sys, scratch, found.path, q);
       } else {
         TaskPlanRequest req;
-        req.system = sys.get();
-        req.goal = &goal;
+        static_cast<SearchRequest&>(req) = search;
         req.start = sys->statePart(q);
-        req.collision_free = collision_free;
         req.algorithm = mission.planner.algorithm;
-        req.seed = seed;
-        req.max_propagations = budget;
-        req.time_limit_s = mission.planner.time_limit_s;
-        req.step = step;
-        req.interrupt = options.interrupt;
-        req.progress = progress;
         const TaskPlanResult found = planTask(req);
         report.planning_time_s = found.planning_time_s;
         report.propagations = found.propagations;

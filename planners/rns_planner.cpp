@@ -37,16 +37,6 @@ constexpr unsigned kGoalExtensionFactor = 4;
 // Rate of the steering laws' final exponential convergence, per step.
 constexpr double kGainPerStep = 0.5;
 
-Eigen::VectorXd toEigen(const ob::State* s, int n) {
-  const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
-  return Eigen::Map<const Eigen::VectorXd>(v->values, n);
-}
-
-void fromEigen(const Eigen::VectorXd& q, ob::State* s) {
-  auto* v = s->as<ob::RealVectorStateSpace::StateType>();
-  for (Eigen::Index i = 0; i < q.size(); ++i) v->values[i] = q(i);
-}
-
 // A control is [target of the driven joints (na); mode].
 Eigen::VectorXd controlToEigen(const oc::Control* c, int na) {
   const auto* v = c->as<oc::RealVectorControlSpace::ControlType>();
@@ -315,19 +305,12 @@ TaskPlanResult planTask(const TaskPlanRequest& req) {
   planner->setProblemDefinition(pdef);
   planner->setup();
 
-  auto last_report = t0;
-  const ob::PlannerTerminationCondition ptc([&] {
-    const auto now = Clock::now();
-    const double elapsed = std::chrono::duration<double>(now - t0).count();
-    if (req.progress && std::chrono::duration<double>(now - last_report).count() >= 1.0) {
-      last_report = now;
-      req.progress(SearchProgress{ctx.propagations, ctx.best_goal, elapsed});
-    }
-    if (req.interrupt && req.interrupt->load()) return result.interrupted = true;
-    if (elapsed > req.time_limit_s) return result.time_cap_hit = true;
-    return ctx.propagations >= req.max_propagations;
-  });
+  SearchEnd end;
+  const ob::PlannerTerminationCondition ptc =
+      budgetedTermination(req, t0, ctx.propagations, ctx.best_goal, nullptr, end);
   const ob::PlannerStatus status = planner->solve(ptc);
+  result.interrupted = end.interrupted;
+  result.time_cap_hit = end.time_cap_hit;
   result.propagations = ctx.propagations;
   result.planning_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
 

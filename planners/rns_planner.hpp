@@ -5,37 +5,18 @@
 // only a safety cap that the result flags when it fires.
 #pragma once
 
-#include <atomic>
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
 #include "mission/mission.hpp"
-#include "planners/rns_system.hpp"
-#include "planners/task_goal.hpp"
+#include "planners/search_request.hpp"
 
 namespace rnsplan {
 
-struct SearchProgress {
-  std::uint64_t propagations = 0;
-  double best_goal_distance = 0.0;  // normalized (<= 1 is inside the tolerance)
-  double elapsed_s = 0.0;
-};
-
-struct TaskPlanRequest {
-  const RnsSystem* system = nullptr;
-  const TaskGoal* goal = nullptr;
+struct TaskPlanRequest : SearchRequest {
   Eigen::VectorXd start;  // state joints (RnsSystem::stateJoints)
-  // Collision test of a full configuration (base placed by the caller's convention).
-  std::function<bool(const Eigen::VectorXd& q_full)> collision_free;
   PlannerAlgorithm algorithm = PlannerAlgorithm::Rrt;
-  std::uint32_t seed = 1;
-  std::uint64_t max_propagations = 400000;
-  double time_limit_s = 10.0;
-  double step = 0.01;  // propagation step: the largest point displacement between checks, m
-  const std::atomic<bool>* interrupt = nullptr;
-  std::function<void(const SearchProgress&)> progress;  // called about once per second
 };
 
 // One segment of the found path: the steering law and how many steps it was applied.

@@ -46,15 +46,6 @@ constexpr int kControllerSteps = 3000;
 constexpr std::size_t kControllerEvery = 8;
 constexpr double kControllerGainPerStep = 0.5;
 
-Eigen::VectorXd toEigen(const ob::State* s, int n) {
-  return Eigen::Map<const Eigen::VectorXd>(s->as<ob::RealVectorStateSpace::StateType>()->values, n);
-}
-
-void fromEigen(const Eigen::VectorXd& x, ob::State* s) {
-  auto* v = s->as<ob::RealVectorStateSpace::StateType>();
-  for (Eigen::Index i = 0; i < x.size(); ++i) v->values[i] = x(i);
-}
-
 std::string keyOf(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   std::string key(sizeof(double) * (a.size() + b.size()), '\0');
   std::memcpy(&key[0], a.data(), sizeof(double) * a.size());
@@ -434,20 +425,12 @@ SteeredPlanResult planTaskSteered(const SteeredPlanRequest& req) {
   planner->setProblemDefinition(pdef);
   planner->setup();
 
-  auto last_report = t0;
-  const ob::PlannerTerminationCondition ptc([&] {
-    const auto now = Clock::now();
-    const double elapsed = std::chrono::duration<double>(now - t0).count();
-    if (req.progress && std::chrono::duration<double>(now - last_report).count() >= 1.0) {
-      last_report = now;
-      req.progress(SearchProgress{ctx.work, ctx.best_goal, elapsed});
-    }
-    if (req.interrupt && req.interrupt->load()) return result.interrupted = true;
-    if (ctx.direct_found) return true;
-    if (elapsed > req.time_limit_s) return result.time_cap_hit = true;
-    return ctx.work >= req.max_work;
-  });
+  SearchEnd end;
+  const ob::PlannerTerminationCondition ptc =
+      budgetedTermination(req, t0, ctx.work, ctx.best_goal, [&ctx] { return ctx.direct_found; }, end);
   const ob::PlannerStatus status = planner->solve(ptc);
+  result.interrupted = end.interrupted;
+  result.time_cap_hit = end.time_cap_hit;
 
   if (status == ob::PlannerStatus::EXACT_SOLUTION) {
     auto& path = static_cast<og::PathGeometric&>(*pdef->getSolutionPath());

@@ -11,30 +11,17 @@
 // is a safety cap that the result flags when it fires.
 #pragma once
 
-#include <atomic>
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
-#include "planners/rns_planner.hpp"
 #include "planners/rns_steering.hpp"
-#include "planners/task_goal.hpp"
+#include "planners/search_request.hpp"
 
 namespace rnsplan {
 
-struct SteeredPlanRequest {
-  const RnsSystem* system = nullptr;
-  const TaskGoal* goal = nullptr;
+struct SteeredPlanRequest : SearchRequest {
   Eigen::VectorXd start;  // driven joints
-  // Collision test of a full configuration (base placed by the caller's convention).
-  std::function<bool(const Eigen::VectorXd& q_full)> collision_free;
-  std::uint32_t seed = 1;
-  std::uint64_t max_work = 2000000;  // RK4 steps of the field
-  double time_limit_s = 10.0;
-  double step = 0.01;  // largest point displacement between collision checks, m
-  const std::atomic<bool>* interrupt = nullptr;
-  std::function<void(const SearchProgress&)> progress;  // called about once per second
 };
 
 struct SteeredPlanResult {
