@@ -46,12 +46,14 @@ constexpr int kControllerSteps = 3000;
 constexpr std::size_t kControllerEvery = 8;
 constexpr double kControllerGainPerStep = 0.5;
 
-std::string keyOf(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-  std::string key(sizeof(double) * (a.size() + b.size()), '\0');
-  std::memcpy(&key[0], a.data(), sizeof(double) * a.size());
-  std::memcpy(&key[sizeof(double) * a.size()], b.data(), sizeof(double) * b.size());
+// The bytes of a configuration (of two, for a connection): exact keys for the caches.
+std::string keyOf(const Eigen::VectorXd& a) {
+  std::string key(sizeof(double) * static_cast<std::size_t>(a.size()), '\0');
+  if (a.size() > 0) std::memcpy(&key[0], a.data(), key.size());
   return key;
 }
+
+std::string keyOf(const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return keyOf(a) + keyOf(b); }
 
 // Shared state of one search: the problem, scratch, counters and the steered connections.
 struct Context {
@@ -97,7 +99,7 @@ struct Context {
   }
 
   const Eigen::MatrixXd& fieldMap(const Eigen::VectorXd& x) {
-    const std::string key = keyOf(x, Eigen::VectorXd());
+    const std::string key = keyOf(x);
     auto it = field_maps.find(key);
     if (it != field_maps.end()) return it->second;
     Eigen::VectorXd unused;
@@ -182,7 +184,7 @@ struct Context {
 
 
   void recordStartTreeEdge(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-    const std::string ka = keyOf(a, Eigen::VectorXd()), kb = keyOf(b, Eigen::VectorXd());
+    const std::string ka = keyOf(a), kb = keyOf(b);
     const bool a_in = a == req.start || start_parent.count(ka) > 0;
     if (!a_in || b == req.start || start_parent.count(kb) > 0) return;
     start_parent.emplace(kb, a);
@@ -241,7 +243,7 @@ struct Context {
     std::vector<SteeredPath> chain(runs.rbegin(), runs.rend());
     Eigen::VectorXd node = from;
     while (node != req.start) {
-      const Eigen::VectorXd parent = start_parent.at(keyOf(node, Eigen::VectorXd()));
+      const Eigen::VectorXd parent = start_parent.at(keyOf(node));
       chain.push_back(connect(parent, node).path);
       node = parent;
     }
