@@ -215,7 +215,8 @@ class PlannedMission : public ::testing::TestWithParam<std::string> {};
 TEST_P(PlannedMission, TrajectoryHonoursTheContract) {
   const std::string path = GetParam();
   const std::string dir = tempDir(std::filesystem::path(path).stem().string());
-  ASSERT_EQ(runCli("plan " + path + " -o " + dir + " --quiet"), 0);
+  // The work budget ends the search, not the clock (sanitizer builds run ~10-20x slower).
+  ASSERT_EQ(runCli("plan " + path + " -o " + dir + " --quiet --time-limit 600"), 0);
   const Mission mission = parseMissionFile(path);
   const MissionScene scene = loadMissionScene(mission);
   const RobotModel& model = *scene.model;
@@ -311,8 +312,7 @@ INSTANTIATE_TEST_SUITE_P(Missions, PlannedMission, ::testing::ValuesIn(shippedMi
 TEST(PlanCli, SameSeedGivesIdenticalFilesAndAnotherSeedAnotherPath) {
   // The mission's work budget bounds the search, not the wall clock: a large time limit keeps
   // the result independent of machine speed (sanitizer builds run ~20x slower). chain7-reach
-  // needs a search (its goal is not reached by the first goal-directed run from the start), so
-  // the seed shows in the path.
+  // runs the control-based RRT ("algorithm": "rrt"), whose every extension depends on the seed.
   const std::string plan = "plan " + kSource + "/missions/scaling/chain7-reach.json --quiet --time-limit 600";
   const std::string a = tempDir("seed_a"), b = tempDir("seed_b"), c = tempDir("seed_c");
   ASSERT_EQ(runCli(plan + " -o " + a + " --seed 5"), 0);
@@ -327,6 +327,18 @@ TEST(PlanCli, SameSeedGivesIdenticalFilesAndAnotherSeedAnotherPath) {
     for (auto& t : (*r)["tasks"]) t.erase("planning_time_s");
   EXPECT_EQ(ra, rb);
   for (const auto& d : {a, b, c}) std::filesystem::remove_all(d);
+}
+
+TEST(PlanCli, SteeredSearchGivesIdenticalFilesForTheSameSeed) {
+  // The default planner (rrtconnect): caches keyed by exact configurations, deterministic
+  // steering seeds and a budget in work must give byte-identical outputs run after run.
+  const std::string plan = "plan " + kSource + "/missions/dual7-two-arm.json --quiet --time-limit 600 --seed 9";
+  const std::string a = tempDir("steered_a"), b = tempDir("steered_b");
+  ASSERT_EQ(runCli(plan + " -o " + a), 0);
+  ASSERT_EQ(runCli(plan + " -o " + b), 0);
+  for (const char* f : {"trajectory.csv", "trajectory.json", "wheels.csv"})
+    EXPECT_EQ(slurp(a + "/" + f), slurp(b + "/" + f)) << f;
+  for (const auto& d : {a, b}) std::filesystem::remove_all(d);
 }
 
 // Writes a variant of a shipped mission with absolute paths and the given edits.
