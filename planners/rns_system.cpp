@@ -256,6 +256,17 @@ Eigen::VectorXd RnsSystem::towardTask(RnsScratch& s, const Eigen::VectorXd& stat
   // The compensators move with the driven joints: J_eff = J_a + J_c K.
   Eigen::MatrixXd J_eff = J.leftCols(na);
   if (stateSize() > na) J_eff += J.rightCols(stateSize() - na) * s.K;
+  if (split_.wheel_share > 0.0 && std::isfinite(split_.wheel_share)) {
+    // Assist: the task rate through the weighted arm + wheel field, dq_a = Pi z with
+    // J_eff Pi z = e (damped, minimum |z|), so the arm still nulls what it can.
+    Eigen::MatrixXd Pi;
+    Eigen::VectorXd unused;
+    drivenField(s, state.head(na), Eigen::VectorXd::Zero(na), unused, &Pi);
+    const Eigen::MatrixXd A = J_eff * Pi;
+    Eigen::MatrixXd G = A * A.transpose();
+    G.diagonal().array() += 1e-4 * std::max(G.trace() / std::max<Eigen::Index>(1, G.rows()), 1e-12);
+    return normalize(stateRates(s, Pi * (A.transpose() * G.ldlt().solve(e))), gain);
+  }
   const Eigen::VectorXd w = inverseSqrtMetric(state);
   const Eigen::MatrixXd& P = weightedProjector(s, w);
   // In y = W^1/2 dq_a: y = P_w (J W^-1/2 P_w)^+ e, damped least squares (Nakamura & Hanafusa
