@@ -190,5 +190,30 @@ TEST(PlannerReach, FullJointGoalAtTheEndOfAReactionlessWalkIsSolvedAndSimulated)
   fs::remove_all(dir);
 }
 
+TEST(PlannerReach, AssistUsesLessWheelMomentumThanOnly) {
+  // SPEC: in "assist" the planner prefers less wheel use. The same mission planned with the
+  // wheels taking every reaction ("only") must need more wheel momentum.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("rnsplan_assist_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  nlohmann::json m = nlohmann::json::parse(std::ifstream(kSource + "/missions/servicer7-wheels-assist.json"));
+  m["robot"]["urdf"] = kSource + "/robots/servicer7/servicer7.urdf";
+  m["planner"]["time_limit_s"] = 600;  // the work budget ends the search, not the clock
+  double momentum[2] = {0.0, 0.0};
+  for (int k = 0; k < 2; ++k) {
+    m["reaction"]["wheels"] = k == 0 ? "assist" : "only";
+    const fs::path file = dir / ("m" + std::to_string(k) + ".json"), out = dir / ("out" + std::to_string(k));
+    std::ofstream(file) << m.dump(2);
+    const std::string cmd = std::string(RNSPLAN_CLI) + " plan " + file.string() + " -o " + out.string() + " --quiet >/dev/null 2>&1";
+    ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << m["reaction"]["wheels"];
+    const nlohmann::json r = nlohmann::json::parse(std::ifstream(out / "report.json"));
+    EXPECT_LE(r["attitude_error_rad_max"].get<double>(), 1e-6);
+    momentum[k] = r["wheel_momentum_max_Nms"].get<double>();
+  }
+  EXPECT_GT(momentum[0], 0.0);  // the wheels did help
+  EXPECT_LT(momentum[0], 0.8 * momentum[1]) << "assist " << momentum[0] << " N m s, only " << momentum[1];
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace rnsplan
