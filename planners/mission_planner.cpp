@@ -198,6 +198,17 @@ MissionScene loadMissionScene(const Mission& mission) {
 
   scene.q_start = Eigen::VectorXd::Zero(model->numJoints());
   for (const auto& [name, value] : mission.start.joints) scene.q_start(*model->findJoint(name)) = value;
+  // Joints the mission does not name start at 0: that must lie within their limits too (a
+  // gripper or torso joint limited to [0.1, 0.5] would otherwise start outside them).
+  for (int j = 0; j < model->numJoints(); ++j) {
+    const Body& b = model->jointBody(j);
+    if (mission.start.joints.count(model->jointName(j)) || (b.lower <= 0.0 && 0.0 <= b.upper)) continue;
+    std::ostringstream os;
+    os.precision(6);
+    os << "joint \"" << model->jointName(j) << "\" is not named here, so it starts at 0, outside its URDF limits ["
+       << b.lower << ", " << b.upper << "]; give it a start value within them in start.joints";
+    throw InputError(mission.source, "/start/joints", os.str());
+  }
   for (const std::string& w : mission.robot.reaction_wheels) scene.wheels.push_back(*model->findJoint(w));
   if (mission.reaction.compensators)
     for (const std::string& c : *mission.reaction.compensators) scene.compensators.push_back(*model->findJoint(c));

@@ -425,6 +425,31 @@ TEST(PlanCli, GoalWithMoreDimensionsThanTheRnsIsSearchedNotRefused) {
   }
 }
 
+TEST(CheckCli, UnnamedJointWhoseZeroIsOutsideItsLimitsIsInvalidInput) {
+  // planar3 with arm_j3 limited to [0.5, 1.5]: the mission leaves it unnamed, so it would start
+  // at 0, outside its limits; check and plan refuse the mission and name the joint.
+  const std::string dir = tempDir("start_limits");
+  std::string urdf = slurp(kSource + "/robots/planar3/planar3.urdf");
+  const std::string limit = R"(<limit lower="-2.094395102" upper="2.094395102" effort="10")";
+  ASSERT_NE(urdf.find(limit), std::string::npos);
+  urdf.replace(urdf.find(limit), limit.size(), R"(<limit lower="0.5" upper="1.5" effort="10")");
+  std::ofstream(dir + "/planar3.urdf") << urdf;
+  nlohmann::json m = nlohmann::json::parse(slurp(kSource + "/missions/planar3-reach.json"));
+  m["robot"]["urdf"] = dir + "/planar3.urdf";
+  m["start"]["joints"].erase("arm_j3");
+  std::ofstream(dir + "/m.json") << m.dump(2);
+  EXPECT_EQ(runCli("check " + dir + "/m.json 2> " + dir + "/err.txt"), 2);
+  const std::string err = slurp(dir + "/err.txt");
+  EXPECT_NE(err.find("/start/joints"), std::string::npos) << err;
+  EXPECT_NE(err.find("\"arm_j3\" is not named here, so it starts at 0, outside its URDF limits [0.5, 1.5]"),
+            std::string::npos) << err;
+  EXPECT_EQ(runCli("plan " + dir + "/m.json -o " + dir + "/out --quiet"), 2);
+  // Named at a value inside its limits, the same robot is valid.
+  m["start"]["joints"]["arm_j3"] = 0.8;
+  std::ofstream(dir + "/m.json") << m.dump(2);
+  EXPECT_EQ(runCli("check " + dir + "/m.json"), 0);
+}
+
 TEST(PlanCli, UnreachableGoalIsInvalidInput) {
   const std::string path = writeMission("ets7-reach-target", [](nlohmann::json& m) {
     m["tasks"][0]["goal"]["xyz"] = {20.0, 0.0, 0.0};
