@@ -150,6 +150,7 @@ std::vector<PathPiece> steeredPieces(const RnsSystem& sys, RnsScratch& scratch, 
   Eigen::VectorXd state = sys.statePart(q_start);
   const int na = sys.numDriven(), nw = sys.stateSize() - na;
   const auto rates_at = [&](const Eigen::VectorXd& x_a, const Eigen::VectorXd& dx_a) {
+    if (nw == 0) return dx_a;  // no wheels: nothing follows from the driven rates
     state.head(na) = x_a;
     sys.couplingMaps(scratch, sys.fullConfiguration(state));
     return sys.stateRates(scratch, dx_a);
@@ -426,7 +427,9 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
         TaskPlanRequest req;
         static_cast<SearchRequest&>(req) = search;
         req.start = sys->statePart(q);
-        req.algorithm = mission.planner.algorithm;
+        // rrtconnect with a compensating arm: the control planner of the same family runs.
+        req.algorithm = mission.planner.algorithm == PlannerAlgorithm::RrtConnect ? PlannerAlgorithm::Rrt
+                                                                                    : mission.planner.algorithm;
         const TaskPlanResult found = planTask(req);
         report.planning_time_s = found.planning_time_s;
         report.propagations = found.propagations;

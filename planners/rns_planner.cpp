@@ -225,7 +225,7 @@ ob::PlannerPtr makePlanner(PlannerAlgorithm a, const oc::SpaceInformationPtr& si
     case PlannerAlgorithm::Kpiece: return std::make_shared<oc::KPIECE1>(si);
     case PlannerAlgorithm::Est: return std::make_shared<oc::EST>(si);
     case PlannerAlgorithm::Pdst: return std::make_shared<oc::PDST>(si);
-    case PlannerAlgorithm::RrtConnect: break;  // not a control planner (steered_planner)
+    case PlannerAlgorithm::RrtConnect: break;  // not a control planner: planMission runs Rrt instead
   }
   return std::make_shared<oc::RRT>(si);
 }

@@ -48,42 +48,37 @@ std::uint64_t hashEndpoints(const Eigen::VectorXd& a, const Eigen::VectorXd& b) 
 }  // namespace
 
 SteeredPath SteeredPath::reversed() const {
-  // v'(t) = -v(1 - t): sin(2 pi k (1 - t)) = -sin(2 pi k t), cos(2 pi k (1 - t)) = cos(2 pi k t).
+  // The same curve run backwards: q'(t) = q(1 - t), so its rates change sign.
   SteeredPath r;
-  r.lambda = -lambda;
-  for (Eigen::Index m = 1; m < lambda.cols(); m += 2) r.lambda.col(m) = lambda.col(m);
   r.nodes.assign(nodes.rbegin(), nodes.rend());
   for (auto it = rates.rbegin(); it != rates.rend(); ++it) r.rates.push_back(-*it);
-  r.length_m = length_m;
   return r;
 }
 
 RnsSteering::RnsSteering(const RnsSystem& system, SteeringOptions options) : system_(system), options_(options) {}
 
-Eigen::VectorXd RnsSteering::basis(double t) const {
-  Eigen::VectorXd phi(2 * options_.harmonics + 1);
+void RnsSteering::basis(double t, Eigen::VectorXd& phi) const {
+  phi.resize(2 * options_.harmonics + 1);
   phi(0) = 1.0;
   for (int k = 1; k <= options_.harmonics; ++k) {
     phi(2 * k - 1) = std::sin(2.0 * M_PI * k * t);
     phi(2 * k) = std::cos(2.0 * M_PI * k * t);
   }
-  return phi;
 }
-
-Eigen::VectorXd RnsSteering::control(const Eigen::MatrixXd& lambda, double t) const { return lambda * basis(t); }
 
 Eigen::VectorXd RnsSteering::integrate(RnsScratch& s, const Eigen::VectorXd& x0, const Eigen::MatrixXd& lambda,
                                        int steps, Eigen::MatrixXd* Z, SteeredPath* path) const {
   const int na = system_.numDriven();
   const int nb = static_cast<int>(lambda.cols());
   const double h = 1.0 / steps;
-  Eigen::VectorXd x = x0, f, fk, xk;
+  // Buffers sized on the first step: the steps themselves do not allocate.
+  Eigen::VectorXd x = x0, fk, xk, xt, phi, v;
   Eigen::MatrixXd Pi, Ax;
   // Field and, with dZ, the variational right-hand side at (x, Zx, t).
   const auto stage = [&](const Eigen::VectorXd& xs, const Eigen::MatrixXd* Zs, double t, Eigen::VectorXd& dx,
                          Eigen::MatrixXd* dZ) {
-    const Eigen::VectorXd phi = basis(t);
-    const Eigen::VectorXd v = lambda * phi;
+    basis(t, phi);
+    v.noalias() = lambda * phi;
     system_.drivenField(s, xs, v, dx, dZ ? &Pi : nullptr);
     if (!dZ) return;
     Ax.resize(na, na);
@@ -112,17 +107,23 @@ Eigen::VectorXd RnsSteering::integrate(RnsScratch& s, const Eigen::VectorXd& x0,
       Z1.resize(na, na * nb), Z2.resize(na, na * nb), Z3.resize(na, na * nb), Z4.resize(na, na * nb);
       stage(x, Z, t, k1, &Z1);
       Zt = *Z + 0.5 * h * Z1;
-      stage(x + 0.5 * h * k1, &Zt, t + 0.5 * h, k2, &Z2);
+      xt = x + 0.5 * h * k1;
+      stage(xt, &Zt, t + 0.5 * h, k2, &Z2);
       Zt = *Z + 0.5 * h * Z2;
-      stage(x + 0.5 * h * k2, &Zt, t + 0.5 * h, k3, &Z3);
+      xt = x + 0.5 * h * k2;
+      stage(xt, &Zt, t + 0.5 * h, k3, &Z3);
       Zt = *Z + h * Z3;
-      stage(x + h * k3, &Zt, t + h, k4, &Z4);
+      xt = x + h * k3;
+      stage(xt, &Zt, t + h, k4, &Z4);
       *Z += (h / 6.0) * (Z1 + 2.0 * Z2 + 2.0 * Z3 + Z4);
     } else {
       stage(x, nullptr, t, k1, nullptr);
-      stage(x + 0.5 * h * k1, nullptr, t + 0.5 * h, k2, nullptr);
-      stage(x + 0.5 * h * k2, nullptr, t + 0.5 * h, k3, nullptr);
-      stage(x + h * k3, nullptr, t + h, k4, nullptr);
+      xt = x + 0.5 * h * k1;
+      stage(xt, nullptr, t + 0.5 * h, k2, nullptr);
+      xt = x + 0.5 * h * k2;
+      stage(xt, nullptr, t + 0.5 * h, k3, nullptr);
+      xt = x + h * k3;
+      stage(xt, nullptr, t + h, k4, nullptr);
     }
     if (path) {
       path->nodes.push_back(x);
@@ -145,10 +146,8 @@ bool RnsSteering::steer(RnsScratch& s, const Eigen::VectorXd& from, const Eigen:
   const std::uint64_t variational_cost = static_cast<std::uint64_t>(kCoarseSteps) * (1 + 2 * na);
   const Eigen::VectorXd delta = to - from;
   if (delta.lpNorm<Eigen::Infinity>() == 0.0) {
-    out.lambda.setZero(na, nb);
     out.nodes = {from, to};
     out.rates = {Eigen::VectorXd::Zero(na), Eigen::VectorXd::Zero(na)};
-    out.length_m = 0.0;
     return true;
   }
   // Size of the seed's harmonics: loops of amplitude a sweep areas ~a^2, and moving a distance
@@ -232,14 +231,10 @@ bool RnsSteering::steer(RnsScratch& s, const Eigen::VectorXd& from, const Eigen:
         lambda -= Eigen::Map<const Eigen::MatrixXd>(d.data(), na, nb);
       }
       if (!polished) break;
-      out.lambda = lambda;
-      out.length_m = 0.0;
       double longest = 0.0;
       for (std::size_t k = 1; k < out.nodes.size(); ++k) {
         dstate.head(na) = out.nodes[k] - out.nodes[k - 1];
-        const double d = system_.pointSpeedBound(dstate);
-        out.length_m += d;
-        longest = std::max(longest, d);
+        longest = std::max(longest, system_.pointSpeedBound(dstate));
       }
       if (longest <= options_.step) {
         out.nodes.back() = to;  // the residual is below kFinalTolerance: make the join exact

@@ -39,9 +39,7 @@ struct SteeringOptions {
 // One steered connection: driven joints at the fine nodes and their rates dq_a/dt at the nodes,
 // t in [0, 1] with nodes at k / (nodes.size() - 1).
 struct SteeredPath {
-  Eigen::MatrixXd lambda;  // n_a x (2H + 1) control coefficients
   std::vector<Eigen::VectorXd> nodes, rates;
-  double length_m = 0.0;   // bound on the largest point displacement along the path, m
   SteeredPath reversed() const;
 };
 
@@ -63,8 +61,7 @@ class RnsSteering {
                             Eigen::MatrixXd* Z, SteeredPath* nodes) const;
 
  private:
-  Eigen::VectorXd control(const Eigen::MatrixXd& lambda, double t) const;
-  Eigen::VectorXd basis(double t) const;
+  void basis(double t, Eigen::VectorXd& phi) const;  // phi(t), 2H + 1 values
 
   const RnsSystem& system_;
   SteeringOptions options_;

@@ -70,9 +70,8 @@ struct Context {
   // tree node outwards): its configurations and each one's parent, for the goal-directed runs.
   std::vector<Eigen::VectorXd> start_tree;
   std::unordered_map<std::string, Eigen::VectorXd> start_parent;
-  // A solution found by a goal-directed run: the connections from the start.
+  // A solution found by a goal-directed run: the connections from the start (empty: none yet).
   std::vector<SteeredPath> direct;
-  bool direct_found = false;
   struct Connection {
     bool checked = false;  // limits and collisions checked at every node
     bool valid = false;
@@ -81,6 +80,8 @@ struct Context {
   std::unordered_map<std::string, Connection> connections;  // by (from, to)
   // Per configuration: the map v -> reactionless rate (RnsSystem::drivenField), for distances.
   std::unordered_map<std::string, Eigen::MatrixXd> field_maps;
+  std::string key_buffer;
+  Eigen::VectorXd difference, along;  // distance() buffers
 
   Context(const SteeredPlanRequest& r, SteeringOptions options)
       : req(r), na(r.system->numDriven()), scratch(r.system->model()), steering(*r.system, options) {}
@@ -98,23 +99,25 @@ struct Context {
     return e;
   }
 
-  const Eigen::MatrixXd& fieldMap(const Eigen::VectorXd& x) {
-    const std::string key = keyOf(x);
-    auto it = field_maps.find(key);
+  // The cached field map at x. The nearest-neighbour scan calls this for every tree node, so a
+  // hit neither allocates nor recomputes: the key is built in a kept buffer.
+  const Eigen::MatrixXd& fieldMap(const Eigen::Ref<const Eigen::VectorXd>& x) {
+    key_buffer.assign(reinterpret_cast<const char*>(x.data()), sizeof(double) * static_cast<std::size_t>(x.size()));
+    auto it = field_maps.find(key_buffer);
     if (it != field_maps.end()) return it->second;
     Eigen::VectorXd unused;
     Eigen::MatrixXd Pi;
     req.system->drivenField(scratch, x, Eigen::VectorXd::Zero(na), unused, &Pi);
-    return field_maps.emplace(key, std::move(Pi)).first->second;
+    return field_maps.emplace(key_buffer, std::move(Pi)).first->second;
   }
 
   // Distance that knows which directions are expensive (PHYSICS.md sec. 3): the part of b - a
   // along the distribution at a costs its length, the part across it costs the loops that
   // produce it, ~ sqrt(|across| / sigma_b).
-  double distance(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-    const Eigen::VectorXd d = b - a;
-    const Eigen::VectorXd along = fieldMap(a) * d;
-    return along.norm() + kAcrossCost * std::sqrt((d - along).norm());
+  double distance(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b) {
+    difference = b - a;
+    along.noalias() = fieldMap(a) * difference;
+    return along.norm() + kAcrossCost * std::sqrt((difference - along).norm());
   }
 
   // Tree extension: the reactionless flow of the constant control v = to - from for the
@@ -140,7 +143,6 @@ struct Context {
       if (longest <= req.step) break;
       steps *= 2;
     }
-    c.path.lambda = lambda;
     const Eigen::VectorXd end = c.path.nodes.back();
     // Progress or nothing: an extension must cut the distance to its target by a share of the
     // step it was asked for, or RRTConnect's connect loop (which does not look at the
@@ -192,7 +194,7 @@ struct Context {
     // Every kControllerEvery-th new start-tree configuration also starts a goal-directed run:
     // the tree spreads over the configurations reachable without disturbing the attitude, and
     // the controller's basin differs from one to the next.
-    if (!direct_found && start_tree.size() % kControllerEvery == 0) reachByController(b);
+    if (direct.empty() && start_tree.size() % kControllerEvery == 0) reachByController(b);
   }
 
   // Goal-directed run from a start-tree configuration: the RNS task controller (resolved-rate
@@ -248,7 +250,6 @@ struct Context {
       node = parent;
     }
     direct.assign(chain.rbegin(), chain.rend());
-    direct_found = true;
     return true;
   }
 
@@ -289,7 +290,8 @@ class StateSpace : public ob::RealVectorStateSpace {
   StateSpace(int n, Context& ctx) : ob::RealVectorStateSpace(n), ctx_(ctx) {}
   double distance(const ob::State* a, const ob::State* b) const override {
     if (!ctx_.sub_riemannian) return ob::RealVectorStateSpace::distance(a, b);
-    return ctx_.distance(toEigen(a, ctx_.na), toEigen(b, ctx_.na));
+    using Values = Eigen::Map<const Eigen::VectorXd>;
+    return ctx_.distance(Values(a->as<StateType>()->values, ctx_.na), Values(b->as<StateType>()->values, ctx_.na));
   }
   void interpolate(const ob::State* from, const ob::State* to, double t, ob::State* state) const override {
     fromEigen(ctx_.extend(toEigen(from, ctx_.na), toEigen(to, ctx_.na), t), state);
@@ -346,7 +348,7 @@ class Goal : public ob::GoalSampleableRegion {
     Eigen::VectorXd x;
     ++ctx_.goal_samples;
     // First the goal-directed run from a random start-tree configuration (the start at first).
-    if (!ctx_.direct_found) {
+    if (ctx_.direct.empty()) {
       const std::size_t n = ctx_.start_tree.size();
       const std::size_t pick = samples_ == 0 || n == 0 ? n : static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(n)));
       if (ctx_.reachByController(pick == n ? ctx_.req.start : ctx_.start_tree[pick])) {
@@ -429,7 +431,7 @@ SteeredPlanResult planTaskSteered(const SteeredPlanRequest& req) {
 
   SearchEnd end;
   const ob::PlannerTerminationCondition ptc =
-      budgetedTermination(req, t0, ctx.work, ctx.best_goal, [&ctx] { return ctx.direct_found; }, end);
+      budgetedTermination(req, t0, ctx.work, ctx.best_goal, [&ctx] { return !ctx.direct.empty(); }, end);
   const ob::PlannerStatus status = planner->solve(ptc);
   result.interrupted = end.interrupted;
   result.time_cap_hit = end.time_cap_hit;
@@ -450,7 +452,7 @@ SteeredPlanResult planTaskSteered(const SteeredPlanRequest& req) {
       result.path.push_back(c.path);
     }
   }
-  if (!result.solved && ctx.direct_found) {
+  if (!result.solved && !ctx.direct.empty()) {
     result.solved = true;
     result.time_cap_hit = false;
     for (SteeredPath& c : ctx.direct)

@@ -131,7 +131,11 @@ TEST(RnsSteering, AssistFieldIsReactionlessForArmAndWheelsTogether) {
     for (int i = 0; i < sys.numDriven(); ++i) arm_a(sys.driven()[i]) = dq_a(i);
     wheel_share_sum += (s.ws.Hbar * arm_a).norm() / only;
   }
-  EXPECT_LT(wheel_share_sum / 20.0, 0.5);
+  // Closed form: in an eigen-direction of Hbar_a Hbar_a^T (eigenvalue a_i) the wheels keep
+  // e b / (a_i + e b) of the reaction, e b ~ 0.1 mean(a) for three orthogonal wheels of equal
+  // inertia (b = tr(Hbar_w Hbar_w^T) / 3): 0.09 where a_i is the mean, more only along weakly
+  // coupled directions. servicer7 averages 0.074; 0.15 leaves a factor of two.
+  EXPECT_LT(wheel_share_sum / 20.0, 0.15);
 }
 
 TEST(PlannerReach, FullJointGoalAtTheEndOfAReactionlessWalkIsSolvedAndSimulated) {
