@@ -385,7 +385,6 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
     const std::uint64_t budget =
         mission.planner.max_propagations.value_or(steered ? kSteeredWorkBudget : kControlWorkBudget);
     const Eigen::VectorXd q_task_start = q;
-    std::vector<std::string> reasons;
     {
       // "only": the wheels absorb every reaction; "assist": one weighted RNS over arm and wheels
       // in which wheel motion is expensive (RnsSystem::drivenField), so the arm nulls what it
@@ -441,10 +440,10 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
       if (!found_path) {
         // A failed search with idle wheels: say how to let them help.
         const bool idle_wheels = mission.reaction.wheels == WheelMode::Off && !scene.wheels.empty();
-        reasons.push_back(reason + (idle_wheels && !interrupted
-                                        ? "; the robot's reaction wheels are off: reaction.wheels \"assist\" "
-                                          "lets them help"
-                                        : ""));
+        report.reason = reason + (idle_wheels && !interrupted
+                                      ? "; the robot's reaction wheels are off: reaction.wheels \"assist\" "
+                                        "lets them help"
+                                      : "");
       } else {
         for (PathPiece& piece : pieces) {
           TimedTaskPiece tp;
@@ -461,8 +460,6 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
       }
     }
     if (!report.solved) {
-      for (std::size_t i = 0; i < reasons.size(); ++i)
-        report.reason += (i ? "; " : "") + reasons[i];
       plan.solved = false;
       plan.tasks.push_back(report);
       continue;
