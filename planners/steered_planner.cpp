@@ -3,6 +3,8 @@
 // the sampleable goal (joint values or inverse kinematics) and the budgeted termination.
 #include "planners/steered_planner.hpp"
 
+#include "dynamics/free_floating.hpp"
+
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -35,6 +37,8 @@ constexpr double kRange = 0.35;
 constexpr int kIkRestarts = 8;
 constexpr int kIkIterations = 60;
 constexpr double kIkAccept = 0.5;
+// Integration step (rad of the largest joint change) of a straight joint segment's attitude.
+constexpr double kSegmentStep = 0.05;
 // Price of a gap across the distribution in the distance, rad^(1/2): a gap g needs loops of
 // size ~sqrt(g / sigma_b); 30 stands for sigma_b ~ 1e-3 rad/rad^2, the weak bracket directions
 // of a light arm on a heavy spacecraft (servicer7).
@@ -64,6 +68,9 @@ struct Context {
   std::uint64_t work = 0;
   double best_goal = INFINITY;  // smallest normalized goal error seen (<= 1 inside)
   std::uint64_t steers = 0, steer_failures = 0, blocked = 0, goal_samples = 0, goal_failures = 0;
+  // Smallest base rotation (rad) of the straight joint path from the start to a goal
+  // configuration: what the joint loops of a reactionless path to it must undo.
+  double goal_turn = INFINITY;
   // Pure RNS (no wheel help): directions across the distribution are expensive.
   bool sub_riemannian = false;
   // The start tree as the motion checks see it (RRTConnect checks start-tree motions from the
@@ -152,6 +159,22 @@ struct Context {
     if (distance(end, to) > before - kMinimumProgress * t * before) return from;
     connections[keyOf(from, end)] = std::move(c);
     return end;
+  }
+
+  // Attitude change of the base, as a rotation vector (rad), when the driven joints move along
+  // the straight segment from a to b under zero momentum (integrateBaseAttitude, RK4).
+  Eigen::Vector3d segmentAttitude(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    const RnsSystem& sys = *req.system;
+    const Eigen::VectorXd qa = sys.fullFromDriven(scratch, a), qb = sys.fullFromDriven(scratch, b);
+    const int steps = std::max(4, static_cast<int>(std::ceil((b - a).lpNorm<Eigen::Infinity>() / kSegmentStep)));
+    work += 3 * static_cast<std::uint64_t>(steps);
+    const JointPath path = [&](double s, Eigen::VectorXd& q, Eigen::VectorXd& dq) {
+      dq = qb - qa;
+      q = qa + s * dq;
+    };
+    const Eigen::AngleAxisd turn(
+        integrateBaseAttitude(sys.model(), scratch.ws, path, 0.0, 1.0, steps, Eigen::Quaterniond::Identity()));
+    return turn.angle() * turn.axis();
   }
 
   // Inverse kinematics of the goal from x (in place): damped least squares on the
@@ -361,6 +384,8 @@ class Goal : public ob::GoalSampleableRegion {
       x = restart == 0 && samples_ == 0 ? ctx_.req.start : uniform();
       if (ctx_.inverseKinematics(x) && ctx_.valid(x)) {
         ++samples_;
+        if (ctx_.sub_riemannian)
+          ctx_.goal_turn = std::min(ctx_.goal_turn, ctx_.segmentAttitude(ctx_.req.start, x).norm());
         fromEigen(x, s);
         return;
       }
@@ -476,6 +501,13 @@ SteeredPlanResult planTaskSteered(const SteeredPlanRequest& req) {
                 static_cast<unsigned long long>(ctx.goal_samples), static_cast<unsigned long long>(ctx.goal_failures),
                 ctx.best_goal);
   result.reason = buf;
+  if (std::isfinite(ctx.goal_turn)) {
+    std::snprintf(buf, sizeof buf,
+                  "; a straight joint path from the start to the goal configurations found turns the base by at "
+                  "least %.3g rad, which the joint loops of a reactionless path must undo",
+                  ctx.goal_turn);
+    result.reason += buf;
+  }
   return result;
 }
 
