@@ -6,6 +6,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 #include "collision/collision_query.hpp"
@@ -15,6 +16,7 @@
 #include "dynamics/rns.hpp"
 #include "model/errors.hpp"
 #include "model/urdf_loader.hpp"
+#include "trajectory/sample_limits.hpp"
 #include "trajectory/time_parametrization.hpp"
 
 namespace rnsplan {
@@ -28,10 +30,10 @@ constexpr int kBaselineSteps = 400;
 constexpr double kDefaultVelocityLimit = 1.0;
 // Search bound of wheel angles, rad: wheels turn freely, this only keeps OMPL's box finite.
 constexpr double kWheelAngleBound = 1e9;
-// Share of a wheel's effort limit that the timing spends on I_w * q_ddot; the rest covers the
-// rotor's coupling with the base's motion and the sampled rates' finite differences, so any
-// reader of the samples finds the torque within the limit.
-constexpr double kWheelEffortShare = 0.98;
+// Share of a joint's effort limit that the timing spends; the rest covers the difference
+// between the path's torque at its collocation points and the torque a reader of the samples
+// finds (inverse dynamics at each sample interval's midpoint under its mean acceleration).
+constexpr double kEffortShare = 0.98;
 // Default work budgets per task (RK4 steps of the field, planner.max_propagations overrides):
 // the control planners' 400 000 steps take ~10 s on one core; the steered search spends
 // steps in the steering solves (a variational step counts 1 + 2 n), 2 000 000 take ~10-15 s.
@@ -44,6 +46,12 @@ constexpr double kAssistWheelShare = 0.1;
 // Longest RK4 step of the attitude measured over the written samples, s (output.dt = 0.01 s
 // gives one step per interval; the measure then agrees with `simulate` to ~1e-10 rad).
 constexpr double kMeasureStep = 0.01;
+// Halvings of a sample interval at most when its clearance bound falls below the padding
+// (2^6 = 64 checks per interval at worst, in the few intervals that come that close).
+constexpr int kClearanceHalvings = 6;
+// Allowance of the limit checks on the written samples, as `simulate` allows the CSV's
+// 12-digit rounding (planners/trajectory_simulation.cpp).
+constexpr double kLimitSlack = 1e-9;
 
 // A number in messages, three significant digits.
 std::string shortNumber(double v) {
@@ -75,13 +83,44 @@ double rotationAngle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return Eigen::AngleAxisd(a.inverse() * b).angle();
 }
 
-// Axial moment of inertia of a wheel rotor about its joint axis (parallel-axis theorem for a
-// CoM off the axis).
-double rotorInertia(const RobotModel& model, int joint) {
-  const Body& b = model.jointBody(joint);
-  const Eigen::Vector3d& a = b.axis;
-  const Eigen::Vector3d c_perp = b.inertia.com - a * a.dot(b.inertia.com);
-  return a.dot(b.inertia.inertia_com * a) + b.inertia.mass * c_perp.squaredNorm();
+// "position 0.0123 m, orientation 0.004 rad" for the components the goal has.
+std::string goalErrorText(const GoalErrors& e) {
+  std::string text;
+  const auto add = [&](const char* name, double v, const char* unit) {
+    if (v > 0.0) text += (text.empty() ? "" : ", ") + std::string(name) + " " + shortNumber(v) + " " + unit;
+  };
+  add("position", e.position_m, "m");
+  add("orientation", e.orientation_rad, "rad");
+  add("joint", e.joint_rad, "rad");
+  return text.empty() ? "no error" : text;
+}
+
+// Largest |f| on [0, 1] of a quadratic given at 0, 1/2 and 1, per component (exact: the ends
+// and the vertex when it lies inside).
+Eigen::VectorXd maxAbsQuadratic(const Eigen::VectorXd& f0, const Eigen::VectorXd& f1, const Eigen::VectorXd& f2) {
+  Eigen::VectorXd m = f0.cwiseAbs().cwiseMax(f2.cwiseAbs());
+  for (Eigen::Index j = 0; j < m.size(); ++j) {
+    const double A = 2.0 * (f2(j) - 2.0 * f1(j) + f0(j)), B = 4.0 * f1(j) - 3.0 * f0(j) - f2(j);
+    const double u = A != 0.0 ? -B / (2.0 * A) : -1.0;
+    if (u > 0.0 && u < 1.0) m(j) = std::max(m(j), std::abs(f0(j) + B * u + A * u * u));
+  }
+  return m;
+}
+
+// The cubic Hermite interpolant of the samples (q, dq) on the interval that holds time t.
+PathPiece sampleInterval(const std::vector<TrajectorySample>& S, std::size_t i) {
+  PathPiece interval;
+  interval.ds = S[i].t - S[i - 1].t;
+  interval.q = {S[i - 1].q, S[i].q};
+  interval.tangent = {S[i - 1].dq, S[i].dq};
+  return interval;
+}
+
+Eigen::VectorXd sampledPosition(const std::vector<TrajectorySample>& S, double t) {
+  std::size_t i = 1;
+  while (i + 1 < S.size() && S[i].t < t) ++i;
+  if (S.size() < 2 || t >= S.back().t) return S.back().q;
+  return sampleInterval(S, i).at(std::clamp(t - S[i - 1].t, 0.0, S[i].t - S[i - 1].t));
 }
 
 struct TimedTaskPiece {
@@ -338,18 +377,20 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
   plan.trajectory.dt = mission.output.dt;
 
   // Arm joints: URDF velocity x joint_velocity_scale and the mission's acceleration; wheels:
-  // their own speed limit and the acceleration kWheelEffortShare of their torque limit allows
-  // (tau = I ddq with the base still).
+  // their own speed limit, no acceleration limit of their own; every joint with a URDF effort
+  // limit: kEffortShare of it, for the joint torque of the free-floating dynamics (a wheel's
+  // torque includes its coupling with the arm).
   TimingLimits limits;
   limits.velocity.resize(n);
   limits.acceleration.resize(n);
+  limits.effort.resize(n);
   for (int j = 0; j < n; ++j) {
     const Body& b = model.jointBody(j);
     const double v = b.velocity_limit > 0.0 ? b.velocity_limit : kDefaultVelocityLimit;
     const bool wheel = std::find(scene.wheels.begin(), scene.wheels.end(), j) != scene.wheels.end();
     limits.velocity(j) = wheel ? v : v * mission.limits.joint_velocity_scale;
-    limits.acceleration(j) = wheel && b.effort_limit > 0.0 ? kWheelEffortShare * b.effort_limit / rotorInertia(model, j)
-                                                           : mission.limits.joint_acceleration_rad_s2;
+    limits.acceleration(j) = wheel ? INFINITY : mission.limits.joint_acceleration_rad_s2;
+    limits.effort(j) = b.effort_limit > 0.0 ? kEffortShare * b.effort_limit : INFINITY;
   }
 
   const Eigen::Matrix3d R_IB = scene.X_IB_start.linear();
@@ -364,11 +405,13 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
   const bool steered = mission.planner.algorithm == PlannerAlgorithm::RrtConnect && scene.compensators.empty();
 
   CollisionWorkspace cws(*scene.world);
+  Workspace timing_ws(model);
   const FreeFloatingBase base{R_IB, scene.r_IG};
   Eigen::VectorXd q = scene.q_start;
   Eigen::Quaterniond attitude = held;
   std::vector<TimedTaskPiece> timed;
   std::vector<std::unique_ptr<RnsSystem>> systems;  // the system of every timed piece
+  std::vector<std::unique_ptr<TaskGoal>> goals(mission.tasks.size());  // of every timed task
   double clock = 0.0;
   plan.solved = true;
 
@@ -447,25 +490,30 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
       } else {
         for (PathPiece& piece : pieces) {
           TimedTaskPiece tp;
-          tp.timed = timeParametrize(std::move(piece), limits);
+          tp.timed = timeParametrize(std::move(piece), limits, model, timing_ws);
           tp.start = clock;
           tp.system = sys.get();
           clock += tp.timed.duration();
           q = tp.timed.path.q.back();
           timed.push_back(std::move(tp));
         }
-        report.solved = true;
+        // The re-integrated path is what gets timed and written: its end must meet the goal.
         report.goal_errors = goal.errors(scratch.ws, q);
+        report.solved = goal.satisfied(report.goal_errors);
+        if (!report.solved)
+          report.reason = "the re-integrated path ends outside the goal's tolerance (" + goalErrorText(report.goal_errors) +
+                          "); q: " + configurationText(model, q);
+        goals[t] = std::make_unique<TaskGoal>(goal);
         systems.push_back(std::move(sys));
       }
     }
+    report.end_s = clock;
+    report.duration_s = clock - report.start_s;
     if (!report.solved) {
       plan.solved = false;
       plan.tasks.push_back(report);
       continue;
     }
-    report.end_s = clock;
-    report.duration_s = clock - report.start_s;
 
     // What a direct joint-space interpolation from the task's start to its end would do.
     Workspace ws(model);
@@ -506,6 +554,7 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
   // samples, RK4 steps of at most kMeasureStep, the error taken after every step, so a coarse
   // output.dt shows what happens between samples), then the base position from the fixed CoM,
   // and the clearance of every sample.
+  const std::vector<TrajectorySample>& S_all = plan.trajectory.samples;
   const int substeps = std::max(1, static_cast<int>(std::ceil(dt / kMeasureStep - 1e-9)));
   Eigen::Quaterniond att = held;
   plan.clearance_m_min = INFINITY;
@@ -540,38 +589,114 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
     plan.attitude_error_rad_max = std::max(plan.attitude_error_rad_max, interval_attitude_error[i]);
   }
 
-  for (TaskReport& r : plan.tasks) {
+  // Clearance over the sample interval (t_i-1, t_i]: the distance of two bodies changes no
+  // faster than the points of the robot move, at most pointSpeedBound (RnsSystem; the same for
+  // every task's system: wheels, which spin in place, count 0) of the largest joint rates of the
+  // interval's cubic, so between two checks c_a, c_b a displacement bound d leaves at least
+  // (c_a + c_b - d) / 2. Where that is below the padding the interval is halved, with a check at
+  // the new point, up to kClearanceHalvings times; the lower bound is returned.
+  const auto intervalClearance = [&](std::size_t i) {
+    if (systems.empty() || !std::isfinite(sample_clearance[i])) return sample_clearance[i];
+    const RnsSystem& sys = *systems.front();
+    const PathPiece cubic = sampleInterval(S_all, i);
+    const Eigen::Quaterniond att_mid = S_all[i - 1].q_IB.slerp(0.5, S_all[i].q_IB);
+    std::function<double(double, double, double, double, int)> bound = [&](double u0, double u1, double c0, double c1,
+                                                                            int halvings) {
+      const double h = cubic.ds;
+      const Eigen::VectorXd rate = maxAbsQuadratic(cubic.slope(u0 * h), cubic.slope(0.5 * (u0 + u1) * h), cubic.slope(u1 * h));
+      const double d = sys.pointSpeedBound(sys.statePart(rate)) * (u1 - u0) * h;
+      const double low = std::min({c0, c1, 0.5 * (c0 + c1 - d)});
+      if (low >= padding || halvings == 0) return low;
+      const double um = 0.5 * (u0 + u1);
+      const Eigen::VectorXd qm = cubic.at(um * h);
+      forwardKinematics(model, ws, qm);
+      compositeInertias(model, ws);
+      Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
+      X_IB.linear() = att_mid.toRotationMatrix();
+      X_IB.translation() = basePositionForCom(ws, X_IB.linear(), scene.r_IG);
+      ClearanceResult cr;
+      const double cm = clearance(*scene.world, cws, X_IB, qm, ClearanceRequest{}, cr);
+      return std::min(bound(u0, um, c0, cm, halvings - 1), bound(um, u1, cm, c1, halvings - 1));
+    };
+    return bound(0.0, 1.0, sample_clearance[i - 1], sample_clearance[i], kClearanceHalvings);
+  };
+
+  // Verification of the written samples, task by task: "solved" is what `simulate` reading
+  // them would say. The goal at the task's end (the samples' cubic interpolant there), the
+  // attitude tolerance, clearance >= padding at the samples and between them, every limit.
+  const auto& S = S_all;
+  const double tolerance = mission.reaction.attitude_tolerance_rad;
+  SampleLimitSpec spec;
+  spec.is_wheel.assign(n, false);
+  for (int j : scene.wheels) spec.is_wheel[j] = true;
+  spec.velocity_scale = mission.limits.joint_velocity_scale;
+  spec.acceleration = mission.limits.joint_acceleration_rad_s2;
+  SampleLimits all_limits;
+  for (std::size_t t = 0; t < plan.tasks.size(); ++t) {
+    TaskReport& r = plan.tasks[t];
     plan.trajectory.tasks.push_back(TaskSpan{r.name, r.start_s, r.end_s});
     r.clearance_m = INFINITY;
-    const bool last = &r == &plan.tasks.back();  // the samples after the end (rest) count for it
-    for (std::size_t i = 0; i < plan.trajectory.samples.size(); ++i) {
-      const double ts = plan.trajectory.samples[i].t;
-      if (ts >= r.start_s - 1e-12 && ts <= r.end_s + dt) r.clearance_m = std::min(r.clearance_m, sample_clearance[i]);
+    double clearance_bound = INFINITY;
+    const bool last = t + 1 == plan.tasks.size();  // the samples after the end (rest) count for it
+    std::size_t first = S.size(), end = 0;  // the task's samples: first .. end
+    for (std::size_t i = 0; i < S.size(); ++i) {
+      const double ts = S[i].t;
+      if (ts >= r.start_s - 1e-12 && ts <= r.end_s + dt) {
+        r.clearance_m = std::min(r.clearance_m, sample_clearance[i]);
+        first = std::min(first, i), end = i;
+      }
       // The interval (t_i-1, t_i] belongs to the task that holds its midpoint.
       const double mid = ts - 0.5 * dt;
-      if (i > 0 && mid >= r.start_s && (mid < r.end_s || last))
+      if (i > 0 && mid >= r.start_s && (mid < r.end_s || last)) {
         r.attitude_error_rad = std::max(r.attitude_error_rad, interval_attitude_error[i]);
+        clearance_bound = std::min(clearance_bound, intervalClearance(i));
+        first = std::min(first, i - 1), end = std::max(end, i);
+      }
     }
-    // The written samples are the product: where their interpolation leaves the null space by
-    // more than the tolerance (a coarse output.dt), the task is not solved.
-    const double tolerance = mission.reaction.attitude_tolerance_rad;
-    if (r.solved && r.attitude_error_rad > tolerance) {
+    if (!r.solved) continue;
+    const auto fail = [&](std::string reason) {
       r.solved = false;
       plan.solved = false;
-      r.reason = "the written samples' attitude error " + shortNumber(r.attitude_error_rad) +
-                 " rad exceeds reaction.attitude_tolerance_rad " + shortNumber(tolerance) +
-                 ": the cubic interpolation between samples " + shortNumber(dt) +
-                 " s apart departs from the reactionless path; use a smaller output.dt";
-    }
+      r.reason = "the written samples " + std::move(reason);
+    };
+    // The written samples are the product: where their interpolation leaves the null space by
+    // more than the tolerance (a coarse output.dt), the task is not solved.
+    const SampleLimits limits_here = measureSampleLimits(model, ws, spec, S, first, end);
+    all_limits.merge(limits_here);
+    const Eigen::VectorXd q_end = sampledPosition(S, r.end_s);
+    r.goal_errors = goals[t]->errors(ws, q_end);
+    const LimitPeak* exceeded = nullptr;
+    std::string what;
+    for (const auto& [peak, name] : {std::pair{&limits_here.velocity_fraction, "velocity"},
+                                     std::pair{&limits_here.acceleration_fraction, "acceleration"},
+                                     std::pair{&limits_here.effort_fraction, "effort"}})
+      if (!exceeded && peak->value > 1.0 + kLimitSlack) exceeded = peak, what = name;
+    if (r.attitude_error_rad > tolerance)
+      fail("' attitude error " + shortNumber(r.attitude_error_rad) + " rad exceeds reaction.attitude_tolerance_rad " +
+           shortNumber(tolerance) + ": the cubic interpolation between samples " + shortNumber(dt) +
+           " s apart departs from the reactionless path; use a smaller output.dt");
+    else if (!goals[t]->satisfied(r.goal_errors))
+      fail("miss the goal at the task's end (" + goalErrorText(r.goal_errors) + ")");
+    else if (clearance_bound < padding)
+      fail("come closer than robot.padding_m " + shortNumber(padding) + " m to an obstacle or another link (" +
+           shortNumber(clearance_bound) + " m at or between samples)");
+    else if (limits_here.position_excess.value > kLimitSlack)
+      fail("leave the URDF limits of joint \"" + model.jointName(limits_here.position_excess.joint) + "\" by " +
+           shortNumber(limits_here.position_excess.value));
+    else if (exceeded)
+      fail("exceed the " + what + " limit of joint \"" + model.jointName(exceeded->joint) + "\" (" +
+           shortNumber(exceeded->value) + " of it)");
     plan.task_position_error_m_max = std::max(plan.task_position_error_m_max, r.goal_errors.position_m);
     plan.task_orientation_error_rad_max = std::max(plan.task_orientation_error_rad_max, r.goal_errors.orientation_rad);
     plan.task_joint_error_rad_max = std::max(plan.task_joint_error_rad_max, r.goal_errors.joint_rad);
   }
+  plan.limit_fractions = all_limits;
+  plan.wheel_speed_fraction_max = all_limits.wheel_speed_fraction.value;
+  plan.wheel_torque_fraction_max = all_limits.wheel_torque_fraction.value;
 
   if (!scene.wheels.empty()) {
     WheelSchedule w;
     for (int j : scene.wheels) w.wheels.push_back(model.jointName(j));
-    const auto& S = plan.trajectory.samples;
     for (std::size_t i = 0; i < S.size(); ++i) {
       const std::size_t a = i > 0 ? i - 1 : i, b = i + 1 < S.size() ? i + 1 : i;
       Eigen::VectorXd speed(scene.wheels.size()), momentum(scene.wheels.size()), torque(scene.wheels.size());
@@ -581,11 +706,6 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
         speed(k) = S[i].dq(j);
         momentum(k) = I * speed(k);
         torque(k) = b > a ? I * (S[b].dq(j) - S[a].dq(j)) / (S[b].t - S[a].t) : 0.0;
-        const Body& body = model.jointBody(j);
-        if (body.velocity_limit > 0.0)
-          plan.wheel_speed_fraction_max = std::max(plan.wheel_speed_fraction_max, std::abs(speed(k)) / body.velocity_limit);
-        if (body.effort_limit > 0.0)
-          plan.wheel_torque_fraction_max = std::max(plan.wheel_torque_fraction_max, std::abs(torque(k)) / body.effort_limit);
       }
       plan.wheel_momentum_max = std::max(plan.wheel_momentum_max, momentum.cwiseAbs().maxCoeff());
       if (i + 1 == S.size()) plan.wheel_momentum_final = momentum.cwiseAbs().maxCoeff();
@@ -635,6 +755,15 @@ nlohmann::json reportJson(const Mission& mission, const MissionPlan& plan) {
   j["clearance_m_min"] = finite(plan.clearance_m_min);
   j["wheel_speed_fraction_max"] = plan.wheel_speed_fraction_max;
   j["wheel_torque_fraction_max"] = plan.wheel_torque_fraction_max;
+  // Peak fraction of each limit over the written samples, with the joint where it peaks.
+  nlohmann::json fractions;
+  const SampleLimits& l = plan.limit_fractions;
+  for (const auto& [name, peak] : {std::pair{"velocity", &l.velocity_fraction}, std::pair{"acceleration", &l.acceleration_fraction},
+                                   std::pair{"effort", &l.effort_fraction}, std::pair{"wheel_speed", &l.wheel_speed_fraction},
+                                   std::pair{"wheel_torque", &l.wheel_torque_fraction}})
+    fractions[name] = {{"fraction", peak->value},
+                       {"joint", peak->joint >= 0 ? nlohmann::json(plan.trajectory.joint_names[peak->joint]) : nlohmann::json(nullptr)}};
+  j["limit_fractions"] = fractions;
   j["task_position_error_m_max"] = plan.task_position_error_m_max;
   j["task_orientation_error_rad_max"] = plan.task_orientation_error_rad_max;
   j["task_joint_error_rad_max"] = plan.task_joint_error_rad_max;

@@ -17,6 +17,7 @@
 #include "mission/mission.hpp"
 #include "model/robot_model.hpp"
 #include "planners/rns_planner.hpp"
+#include "trajectory/sample_limits.hpp"
 #include "trajectory/trajectory.hpp"
 
 namespace rnsplan {
@@ -90,6 +91,8 @@ struct MissionPlan {
   double wheel_momentum_max = 0.0;    // largest |I_axial * speed| over wheels and samples, N m s
   double wheel_momentum_final = 0.0;  // the same at the last sample (zero at rest)
   double compensator_condition = INFINITY;
+  // Peak fraction of every limit over the written samples (trajectory/sample_limits.hpp).
+  SampleLimits limit_fractions;
 };
 
 MissionPlan planMission(const Mission& mission, const MissionScene& scene, const PlanOptions& options = {});

@@ -12,6 +12,7 @@
 #include "dynamics/kinematics.hpp"
 #include "dynamics/rnea.hpp"
 #include "model/errors.hpp"
+#include "trajectory/sample_limits.hpp"
 
 namespace rnsplan {
 namespace {
@@ -49,23 +50,6 @@ void hermite(const TrajectorySample& a, const TrajectorySample& b, double t, Eig
   ddq = (12 * u - 6) / (h * h) * (a.q - b.q) + (6 * u - 4) / h * a.dq + (6 * u - 2) / h * b.dq;
 }
 
-// Joint forces tau (n) under which the free-floating system with zero total momentum moves
-// with (q, dq, ddq); zero holds n zeros. nu0 = -Hb^-1 Hbm dq, C = RNEA(q, nu0, dq, 0, 0),
-// Hb dnu0 = -Hbm ddq - C_b, tau = joint rows of RNEA(q, nu0, dq, dnu0, ddq) (Featherstone
-// 2008, sec. 9.3; the base rows of the result are zero up to rounding).
-void zeroMomentumInverseDynamics(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q,
-                                 const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq, const Eigen::VectorXd& zero,
-                                 Eigen::VectorXd& tau) {
-  forwardKinematics(model, ws, q);
-  compositeInertias(model, ws);
-  baseInertiaRows(model, ws);
-  ws.Hb_ldlt.compute(ws.Hb);
-  const Vector6d nu0 = -ws.Hb_ldlt.solve(ws.Hbm * dq);
-  const Vector6d bias_base = rnea(model, ws, q, nu0, dq, Vector6d::Zero(), zero).head<6>();
-  const Vector6d dnu0 = -ws.Hb_ldlt.solve(ws.Hbm * ddq + bias_base);
-  tau = rnea(model, ws, q, nu0, dq, dnu0, ddq).tail(q.size());
-}
-
 // " (name)", or nothing for an empty name.
 std::string joinedName(const std::string& name) { return name.empty() ? "" : " (" + name + ")"; }
 
@@ -93,7 +77,7 @@ class Simulator {
  private:
   void step(const TrajectorySample& a, const TrajectorySample& b, double t, double h);
   void measureSample(const TrajectorySample& s);
-  void measureWheelTorque(const TrajectorySample& a, const TrajectorySample& b);
+  void measureSampleLimits();
   void evaluateTask(std::size_t task, double t);
   void addChecks();
 
@@ -117,7 +101,7 @@ class Simulator {
 
 void Simulator::step(const TrajectorySample& a, const TrajectorySample& b, double t, double h) {
   hermite(a, b, t + 0.5 * h, q_ref_, dq_ref_, ddq_ref_);
-  zeroMomentumInverseDynamics(model_, ws_, q_ref_, dq_ref_, ddq_ref_, zero_, tau_);
+  zeroMomentumInverseDynamics(model_, ws_, q_ref_, dq_ref_, ddq_ref_, tau_);
   feedforward_max_ = std::max(feedforward_max_, tau_.lpNorm<Eigen::Infinity>());
   const double w = options_.servo_bandwidth_rad_s;
   if (w > 0.0) {
@@ -164,41 +148,25 @@ void Simulator::step(const TrajectorySample& a, const TrajectorySample& b, doubl
   angular_scale_ = std::max(angular_scale_, angular);
 }
 
-void Simulator::measureWheelTorque(const TrajectorySample& a, const TrajectorySample& b) {
-  if (wheels_.empty()) return;
-  hermite(a, b, 0.5 * (a.t + b.t), q_ref_, dq_ref_, ddq_ref_);
-  ddq_ref_ = (b.dq - a.dq) / (b.t - a.t);
-  zeroMomentumInverseDynamics(model_, ws_, q_ref_, dq_ref_, ddq_ref_, zero_, tau_);
-  for (const int j : wheels_) {
-    const double effort = model_.jointBody(j).effort_limit;
-    if (effort > 0.0 && std::abs(tau_(j)) / effort > r_.wheel_torque_fraction_max) {
-      r_.wheel_torque_fraction_max = std::abs(tau_(j)) / effort;
-      r_.wheel_torque_fraction_wheel = model_.jointName(j);
-    }
-  }
+void Simulator::measureSampleLimits() {
+  SampleLimitSpec spec;
+  spec.is_wheel = is_wheel_;
+  spec.velocity_scale = mission_.limits.joint_velocity_scale;
+  spec.acceleration = mission_.limits.joint_acceleration_rad_s2;
+  const std::vector<TrajectorySample>& S = file_.trajectory.samples;
+  const SampleLimits l = rnsplan::measureSampleLimits(model_, ws_, spec, S, 0, S.size() - 1);
+  const auto name = [&](const LimitPeak& p) { return p.joint >= 0 ? model_.jointName(p.joint) : std::string(); };
+  r_.joint_position_excess_max = l.position_excess.value, r_.joint_position_excess_joint = name(l.position_excess);
+  r_.joint_velocity_fraction_max = l.velocity_fraction.value, r_.joint_velocity_fraction_joint = name(l.velocity_fraction);
+  r_.joint_acceleration_fraction_max = l.acceleration_fraction.value;
+  r_.joint_acceleration_fraction_joint = name(l.acceleration_fraction);
+  r_.joint_effort_fraction_max = l.effort_fraction.value, r_.joint_effort_fraction_joint = name(l.effort_fraction);
+  r_.wheel_speed_fraction_max = l.wheel_speed_fraction.value, r_.wheel_speed_fraction_wheel = name(l.wheel_speed_fraction);
+  r_.wheel_torque_fraction_max = l.wheel_torque_fraction.value;
+  r_.wheel_torque_fraction_wheel = name(l.wheel_torque_fraction);
 }
 
 void Simulator::measureSample(const TrajectorySample& s) {
-  for (int j = 0; j < model_.numJoints(); ++j) {
-    const Body& b = model_.jointBody(j);
-    const double excess = std::max({0.0, b.lower - s.q(j), s.q(j) - b.upper});  // infinite limits: 0
-    if (excess > r_.joint_position_excess_max) {
-      r_.joint_position_excess_max = excess;
-      r_.joint_position_excess_joint = model_.jointName(j);
-    }
-    if (b.velocity_limit <= 0.0) continue;  // no velocity limit given
-    const bool wheel = is_wheel_[j];
-    const double fraction =
-        std::abs(s.dq(j)) / (b.velocity_limit * (wheel ? 1.0 : mission_.limits.joint_velocity_scale));
-    if (fraction > r_.joint_velocity_fraction_max) {
-      r_.joint_velocity_fraction_max = fraction;
-      r_.joint_velocity_fraction_joint = model_.jointName(j);
-    }
-    if (wheel && fraction > r_.wheel_speed_fraction_max) {
-      r_.wheel_speed_fraction_max = fraction;
-      r_.wheel_speed_fraction_wheel = model_.jointName(j);
-    }
-  }
   const Eigen::VectorXd dev = (x_.q - s.q).cwiseAbs();
   Eigen::Index worst = 0;
   if (dev.size() > 0 && dev.maxCoeff(&worst) > r_.tracking_error_max) {
@@ -260,10 +228,13 @@ void Simulator::addChecks() {
       r_.joint_position_excess_max, kCsvRoundingSlack, true);
   add("joint speed fraction max" + joinedName(r_.joint_velocity_fraction_joint),
       "<limit velocity> x limits.joint_velocity_scale", r_.joint_velocity_fraction_max, 1.0 + kCsvRoundingSlack, true);
+  add("joint acceleration fraction max" + joinedName(r_.joint_acceleration_fraction_joint),
+      "limits.joint_acceleration_rad_s2", r_.joint_acceleration_fraction_max, 1.0 + kCsvRoundingSlack, true);
+  add("joint effort fraction max" + joinedName(r_.joint_effort_fraction_joint), "<limit effort>",
+      r_.joint_effort_fraction_max, 1.0 + kCsvRoundingSlack, true);
   if (!wheels_.empty()) {
     const std::string speed = "wheel speed fraction max" + joinedName(r_.wheel_speed_fraction_wheel);
     const std::string torque = "wheel torque fraction max" + joinedName(r_.wheel_torque_fraction_wheel);
-    add(torque, "<limit effort>", r_.wheel_torque_fraction_max, 1.0 + kCsvRoundingSlack, true);
     if (e.wheel_speed_fraction_max)
       add(speed, "expect.wheel_speed_fraction_max", r_.wheel_speed_fraction_max, *e.wheel_speed_fraction_max, true);
     if (e.wheel_torque_fraction_max)
@@ -312,7 +283,6 @@ SimulationReport Simulator::run(const FreeFloatingState& start) {
   for (std::size_t k = 0; k + 1 < S.size(); ++k) {
     const TrajectorySample &a = S[k], &b = S[k + 1];
     const double interval = b.t - a.t;
-    measureWheelTorque(a, b);
     const double max_step = maxStep(options_, interval);
     double t = a.t;
     // Segments end at task ends inside the interval and at its end.
@@ -330,6 +300,7 @@ SimulationReport Simulator::run(const FreeFloatingState& start) {
     measureSample(b);
     while (next_end < ends.size() && ends[next_end].first <= b.t) evaluateTask(ends[next_end++].second, b.t);
   }
+  measureSampleLimits();
   r_.attitude_error_rad_final = rotationAngle(q_IB_start_, x_.q_IB);
   r_.q_IB_final = x_.q_IB;
   r_.p_IB_final = x_.p_IB;
@@ -442,6 +413,10 @@ nlohmann::json simulationReportJson(const SimulationReport& r) {
   j["wheel_speed_fraction_wheel"] = r.wheel_speed_fraction_wheel;
   j["wheel_torque_fraction_max"] = r.wheel_torque_fraction_max;
   j["wheel_torque_fraction_wheel"] = r.wheel_torque_fraction_wheel;
+  j["joint_acceleration_fraction_max"] = r.joint_acceleration_fraction_max;
+  j["joint_acceleration_fraction_joint"] = r.joint_acceleration_fraction_joint;
+  j["joint_effort_fraction_max"] = r.joint_effort_fraction_max;
+  j["joint_effort_fraction_joint"] = r.joint_effort_fraction_joint;
   j["torque_fraction_max"] = r.torque_fraction_max;
   j["torque_fraction_joint"] = r.torque_fraction_joint;
   if (std::isfinite(r.clearance_m_min)) {

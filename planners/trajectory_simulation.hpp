@@ -111,17 +111,22 @@ struct SimulationReport {
   // Peak |tau_j| / effort limit over the integrator steps (joints with an effort limit).
   double torque_fraction_max = 0.0;
   std::string torque_fraction_joint;
-  // The trajectory's own samples against the URDF limits: the largest distance of a q outside
-  // [lower, upper] (0 when every sample is inside; rad or m), and the largest |dq| / velocity
-  // limit (x limits.joint_velocity_scale for arm joints; wheels at their own limit).
+  // The trajectory's own samples against the limits, measured as `plan` measures them before it
+  // calls a task solved (trajectory/sample_limits.hpp): the largest distance of a q outside
+  // [lower, upper] (rad or m), the largest |dq| / velocity limit (x limits.joint_velocity_scale
+  // for arm joints; wheels at their own limit), each interval's mean acceleration against
+  // limits.joint_acceleration_rad_s2 (arm joints) and the joint forces it needs (inverse dynamics
+  // at the interval's midpoint) against every URDF effort limit; the wheels' speed and torque
+  // fractions, the same figures for the mission's wheels only (the cubic interpolant's own torque
+  // peaks are in torque_fraction_max).
   double joint_position_excess_max = 0.0;
   std::string joint_position_excess_joint;
   double joint_velocity_fraction_max = 0.0;
   std::string joint_velocity_fraction_joint;
-  // The mission's wheels: peak |speed| / velocity limit over the samples, and peak |torque| /
-  // effort limit with each interval's torque from the inverse dynamics at its midpoint under the
-  // samples' mean acceleration (dq_b - dq_a) / (t_b - t_a), the acceleration the samples vouch
-  // for (the cubic interpolant's own peaks are in torque_fraction_max).
+  double joint_acceleration_fraction_max = 0.0;
+  std::string joint_acceleration_fraction_joint;
+  double joint_effort_fraction_max = 0.0;
+  std::string joint_effort_fraction_joint;
   double wheel_speed_fraction_max = 0.0, wheel_torque_fraction_max = 0.0;
   std::string wheel_speed_fraction_wheel, wheel_torque_fraction_wheel;
   // Minimum clearance over the samples (simulated base pose), m; +infinity without pairs.

@@ -985,6 +985,30 @@ TEST(Dynamics, FixedJointMergeGivesTheSameDynamicsAsAHandMergedUrdf) {
 }
 
 
+// A rotor whose CoM sits 0.2 m off its (tilted) axis: rotorInertia adds m |c_perp|^2 to the
+// axial inertia about the CoM, and must equal the joint's own diagonal entry of CRBA's H (a
+// childless body: S^T I_O S with I_O the inertia about the joint origin). Hand value:
+// a^T I_C a = 0.6^2 0.02 + 0.8^2 0.05 = 0.0392; c = (0.2, 0, 0) is perpendicular to a, so
+// m |c_perp|^2 = 3 * 0.04 = 0.12: 0.1592 kg m^2 (the value `check` prints times the speed limit).
+TEST(Dynamics, RotorInertiaHasTheParallelAxisTermAndMatchesCrba) {
+  const std::string xml =
+      "<robot name=\"offset_rotor\"><link name=\"base\"><inertial><mass value=\"100\"/><inertia ixx=\"20\" "
+      "ixy=\"0\" ixz=\"0\" iyy=\"20\" iyz=\"0\" izz=\"20\"/></inertial></link>"
+      "<link name=\"rotor\"><inertial><origin xyz=\"0.2 0 0\"/><mass value=\"3\"/><inertia ixx=\"0.01\" "
+      "ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.05\"/></inertial></link>"
+      "<joint name=\"rw\" type=\"continuous\"><parent link=\"base\"/><child link=\"rotor\"/>"
+      "<origin xyz=\"0.3 0.1 0\"/><axis xyz=\"0 0.6 0.8\"/><limit effort=\"0.2\" velocity=\"500\"/></joint></robot>";
+  const RobotModel m = loadUrdfString(xml, "offset_rotor.urdf");
+  EXPECT_NEAR(rotorInertia(m, 0), 0.1592, 1e-12);
+  Workspace ws(m);
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 3; ++trial) {
+    const MatrixXd H = crba(m, ws, randomConfiguration(m, rng));
+    EXPECT_NEAR(H(6, 6), rotorInertia(m, 0), 1e-12);
+  }
+}
+
+
 // ---- bracket rank of hand-made and planar cases -----------------------------------------------------
 
 // planar3 (rank-1 coupling about z, RNS dimension 2 in R^3): one bracket, and it points across D

@@ -298,6 +298,23 @@ TEST_P(PlannedMission, TrajectoryHonoursTheContract) {
   if (mission.expect.clearance_m_min) {
     EXPECT_GE(report["clearance_m_min"].get<double>(), *mission.expect.clearance_m_min);
   }
+
+  // "solved" is what `simulate` says of the written trajectory: every one of its checks passes
+  // (attitude, clearance >= padding, goals, joint position, speed, acceleration and effort,
+  // wheel limits), and the limit fractions the plan reports are the ones simulate measures
+  // from the CSV (the same rule on the same samples; the CSV's 12 digits move a fraction by
+  // ~1e-10, so 1e-6).
+  ASSERT_EQ(runCli("simulate " + path + " " + dir + "/trajectory.csv --json > " + dir + "/sim.json"), 0);
+  const nlohmann::json sim = nlohmann::json::parse(slurp(dir + "/sim.json"));
+  EXPECT_TRUE(sim["within_limits"].get<bool>());
+  for (const auto& c : sim["checks"]) EXPECT_TRUE(c["passed"].get<bool>()) << c.dump();
+  const nlohmann::json& fractions = report["limit_fractions"];
+  EXPECT_NEAR(fractions["velocity"]["fraction"].get<double>(), sim["joint_velocity_fraction_max"].get<double>(), 1e-6);
+  EXPECT_NEAR(fractions["acceleration"]["fraction"].get<double>(), sim["joint_acceleration_fraction_max"].get<double>(), 1e-6);
+  EXPECT_NEAR(fractions["effort"]["fraction"].get<double>(), sim["joint_effort_fraction_max"].get<double>(), 1e-6);
+  EXPECT_NEAR(report["wheel_speed_fraction_max"].get<double>(), sim["wheel_speed_fraction_max"].get<double>(), 1e-6);
+  EXPECT_NEAR(report["wheel_torque_fraction_max"].get<double>(), sim["wheel_torque_fraction_max"].get<double>(), 1e-6);
+  EXPECT_GE(sim["clearance_m_min"].get<double>(), mission.robot.padding_m);
   std::filesystem::remove_all(dir);
 }
 

@@ -110,15 +110,14 @@ TEST_P(PlannedTrajectory, SimulatesReactionlessWithinTheMissionsLimits) {
   EXPECT_GE(r["clearance_m_min"].get<double>(), m.robot.padding_m);
 
   if (m.reaction.wheels != WheelMode::Off) {
-    // Wheel torque two ways: the plan's I_w x central differences of the sampled rates, and the
-    // simulation's inverse dynamics under each interval's mean acceleration. Both peak inside the
-    // long constant-acceleration arcs, so they differ by the rotor's coupling with the base that
-    // I_w q_ddot leaves out: observed 0.0021 of the effort limit; bound 0.005.
+    // Wheel torque: plan and simulate measure it by the same rule (trajectory/sample_limits.hpp:
+    // inverse dynamics under each interval's mean acceleration), the plan on its samples, the
+    // simulation on the CSV's 12-digit copy of them: equal to ~1e-10.
     const json report = json::parse(readText(dir.path() / "report.json"));
     const double planned = report["wheel_torque_fraction_max"].get<double>();
     const double simulated = r["wheel_torque_fraction_max"].get<double>();
     EXPECT_GT(planned, 0.1);  // the wheels work in this mission
-    EXPECT_NEAR(simulated, planned, 0.005);
+    EXPECT_NEAR(simulated, planned, 1e-6);
     EXPECT_LE(simulated, 1.0);
     // A tighter expectation than the trajectory meets fails, named.
     json tight = json::parse(readText(mission));

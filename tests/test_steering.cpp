@@ -194,16 +194,18 @@ TEST(PlannerReach, FullJointGoalAtTheEndOfAReactionlessWalkIsSolvedAndSimulated)
   fs::remove_all(dir);
 }
 
-TEST(PlannerReach, AssistUsesLessWheelMomentumThanOnly) {
+TEST(PlannerReach, AssistTurnsTheWheelsLessThanOnly) {
   // SPEC: in "assist" the planner prefers less wheel use. The same mission planned with the
-  // wheels taking every reaction ("only") must need more wheel momentum.
+  // wheels taking every reaction ("only") must turn the wheels further: their total angle
+  // travelled, a property of the path (the peak momentum also depends on the timing, which
+  // takes both plans to the wheels' torque limits).
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("rnsplan_assist_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   nlohmann::json m = nlohmann::json::parse(std::ifstream(kSource + "/missions/servicer7-wheels-assist.json"));
   m["robot"]["urdf"] = kSource + "/robots/servicer7/servicer7.urdf";
   m["planner"]["time_limit_s"] = 600;  // the work budget ends the search, not the clock
-  double momentum[2] = {0.0, 0.0};
+  double travel[2] = {0.0, 0.0};  // rad, summed over the wheels
   for (int k = 0; k < 2; ++k) {
     m["reaction"]["wheels"] = k == 0 ? "assist" : "only";
     const fs::path file = dir / ("m" + std::to_string(k) + ".json"), out = dir / ("out" + std::to_string(k));
@@ -212,10 +214,27 @@ TEST(PlannerReach, AssistUsesLessWheelMomentumThanOnly) {
     ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << m["reaction"]["wheels"];
     const nlohmann::json r = nlohmann::json::parse(std::ifstream(out / "report.json"));
     EXPECT_LE(r["attitude_error_rad_max"].get<double>(), 1e-6);
-    momentum[k] = r["wheel_momentum_max_Nms"].get<double>();
+    std::ifstream csv(out / "trajectory.csv");
+    std::string line;
+    std::getline(csv, line);
+    std::vector<std::size_t> wheel_columns;
+    std::stringstream header(line);
+    std::size_t column = 0;
+    for (std::string name; std::getline(header, name, ','); ++column)
+      if (name.rfind("q.rw", 0) == 0) wheel_columns.push_back(column);
+    std::vector<double> previous;
+    while (std::getline(csv, line)) {
+      std::vector<double> row;
+      std::stringstream cells(line);
+      for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+      if (!previous.empty())
+        for (std::size_t c : wheel_columns) travel[k] += std::abs(row[c] - previous[c]);
+      previous = row;
+    }
   }
-  EXPECT_GT(momentum[0], 0.0);  // the wheels did help
-  EXPECT_LT(momentum[0], 0.8 * momentum[1]) << "assist " << momentum[0] << " N m s, only " << momentum[1];
+  EXPECT_GT(travel[0], 0.0);  // the wheels did help
+  // Observed: 286 rad against 574 rad.
+  EXPECT_LT(travel[0], 0.8 * travel[1]) << "assist " << travel[0] << " rad, only " << travel[1];
   fs::remove_all(dir);
 }
 

@@ -85,8 +85,7 @@ int runCheck(const CheckOptions& opt) {
   std::printf("wheels       %s", scene.wheels.empty() ? "none\n" : "");
   for (int j : scene.wheels) {
     const Body& b = model.jointBody(j);
-    const Eigen::Vector3d& a = b.axis;
-    const double I = a.dot(b.inertia.inertia_com * a);
+    const double I = rotorInertia(model, j);
     std::printf("%s: %.3g N m s at %.0f rad/s, %.3g N m; ", model.jointName(j).c_str(), I * b.velocity_limit,
                 b.velocity_limit, b.effort_limit);
   }

@@ -64,6 +64,10 @@ void printReport(const Mission& mission, const std::string& csv, const Simulatio
               r.joint_position_excess_joint.empty() ? "-" : r.joint_position_excess_joint.c_str(),
               r.joint_velocity_fraction_max,
               r.joint_velocity_fraction_joint.empty() ? "-" : r.joint_velocity_fraction_joint.c_str());
+  std::printf("             interval means: acceleration peak %.3g of the limit (%s), effort peak %.3g of the limit (%s)\n",
+              r.joint_acceleration_fraction_max,
+              r.joint_acceleration_fraction_joint.empty() ? "-" : r.joint_acceleration_fraction_joint.c_str(),
+              r.joint_effort_fraction_max, r.joint_effort_fraction_joint.empty() ? "-" : r.joint_effort_fraction_joint.c_str());
   if (!mission.robot.reaction_wheels.empty())
     std::printf("wheels       speed peak %.3g of the limit (%s), torque peak %.3g of the effort limit (%s)\n",
                 r.wheel_speed_fraction_max, r.wheel_speed_fraction_wheel.empty() ? "-" : r.wheel_speed_fraction_wheel.c_str(),

@@ -2,6 +2,7 @@
 #include "dynamics/free_floating.hpp"
 
 #include "dynamics/crba.hpp"
+#include "dynamics/kinematics.hpp"
 #include "dynamics/rnea.hpp"
 #include "dynamics/rns.hpp"
 
@@ -21,6 +22,18 @@ Vector6d momentumInInertialFrame(const Eigen::Isometry3d& X_IB, const Vector6d& 
   mu.head<3>() = X_IB.linear() * mu_base.head<3>();
   mu.tail<3>() = X_IB.linear() * mu_base.tail<3>() + X_IB.translation().cross(Eigen::Vector3d(mu.head<3>()));
   return mu;
+}
+
+void zeroMomentumInverseDynamics(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q,
+                                 const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq, Eigen::VectorXd& tau) {
+  forwardKinematics(model, ws, q);
+  compositeInertias(model, ws);
+  baseInertiaRows(model, ws);
+  ws.Hb_ldlt.compute(ws.Hb);
+  const Vector6d nu0 = -ws.Hb_ldlt.solve(ws.Hbm * dq);
+  const Vector6d bias_base = rnea(model, ws, q, nu0, dq, Vector6d::Zero(), ws.zero_joint_accelerations).head<6>();
+  const Vector6d dnu0 = -ws.Hb_ldlt.solve(ws.Hbm * ddq + bias_base);
+  tau = rnea(model, ws, q, nu0, dq, dnu0, ddq).tail(q.size());
 }
 
 Eigen::Quaterniond integrateBaseAttitude(const RobotModel& model, Workspace& ws, const JointPath& path,

@@ -47,6 +47,14 @@ struct FreeFloatingState {
 const Eigen::VectorXd& forwardDynamics(const RobotModel& model, Workspace& ws,
                                        const FreeFloatingState& x, const Eigen::VectorXd& tau);
 
+// Joint forces tau (n) under which the free-floating system with zero total momentum moves with
+// (q, dq, ddq): nu0 = -Hb^-1 Hbm dq, C = RNEA(q, nu0, dq, 0, 0), Hb dnu0 = -Hbm ddq - C_b, and
+// tau = joint rows of RNEA(q, nu0, dq, dnu0, ddq) (Featherstone 2008, sec. 9.3; Yoshida &
+// Nenchev, Space Robotics, 2014; the base rows of the result are zero up to rounding). Linear
+// in ddq and quadratic in dq (no gravity): tau = Mbar(q) ddq + c(q, dq).
+void zeroMomentumInverseDynamics(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q,
+                                 const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq, Eigen::VectorXd& tau);
+
 // One classical Runge-Kutta step of length dt under constant tau (the base orientation is
 // integrated as a unit quaternion, renormalized after the step).
 void stepFreeFloating(const RobotModel& model, Workspace& ws, FreeFloatingState& x,

@@ -46,6 +46,14 @@ bool RobotModel::isWheelCandidate(int joint) const {
   return b.joint_type == JointType::Continuous && b.parent == 0;
 }
 
+double rotorInertia(const RobotModel& model, int joint) {
+  const Body& b = model.jointBody(joint);
+  if (b.joint_type == JointType::Prismatic) return b.inertia.mass;
+  const Eigen::Vector3d& a = b.axis;
+  const Eigen::Vector3d c_perp = b.inertia.com - a * a.dot(b.inertia.com);
+  return a.dot(b.inertia.inertia_com * a) + b.inertia.mass * c_perp.squaredNorm();
+}
+
 std::string joinNames(const std::vector<std::string>& names, std::size_t max_shown) {
   std::string s;
   for (std::size_t i = 0; i < names.size() && i < max_shown; ++i) s += (i ? ", " : "") + names[i];

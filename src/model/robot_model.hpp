@@ -105,6 +105,13 @@ class RobotModel {
   double total_mass_ = 0.0;
 };
 
+// Moment of inertia of joint j's body about the joint axis, kg m^2 (m^2 kg for a prismatic
+// joint: its mass): the axial inertia about the CoM plus the parallel-axis term m |c_perp|^2
+// of a CoM off the axis. For a reaction wheel (a rotor without children) this is the rotor
+// inertia I_axial of momentum = I_axial * speed, and equals H_mm(j, j) of CRBA; check, plan and
+// simulate all use it.
+double rotorInertia(const RobotModel& model, int joint);
+
 // "a, b, c" for error messages listing the valid choices.
 std::string joinNames(const std::vector<std::string>& names, std::size_t max_shown = 40);
 

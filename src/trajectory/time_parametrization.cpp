@@ -1,8 +1,11 @@
-// Phase-plane time parametrization of a path piece (see time_parametrization.hpp).
+// TOPP-RA time parametrization of a path piece (see time_parametrization.hpp).
 #include "trajectory/time_parametrization.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+
+#include "dynamics/free_floating.hpp"
 
 namespace rnsplan {
 namespace {
@@ -46,112 +49,189 @@ Eigen::VectorXd PathPiece::slope(double s) const {
   return onInterval(k, u, 1);
 }
 
-TimedPiece timeParametrize(PathPiece path, const TimingLimits& limits) {
-  TimedPiece out;
-  const std::size_t K = path.q.size();
-  out.s_dot.assign(K, 0.0);
-  out.t.assign(K, 0.0);
-  out.path = std::move(path);
-  if (K < 2) return out;
-  const PathPiece& p = out.path;
-  const Eigen::VectorXd& a = limits.acceleration;
-  // Between nodes the Hermite slope departs from the node tangents by O(ds^2): bound the
-  // speed with the midpoint slope too, and keep 0.1 % of the velocity limit in reserve for
-  // what remains (and for the projection of sampled rates onto the RNS).
-  constexpr double kVelocityReserve = 1e-3;
+namespace {
 
-  // Half the acceleration budget goes to s_ddot * q', half to s_dot^2 * q'' (the tangent's
-  // rate of change), so |q_ddot_j| <= a holds for both terms together.
-  std::vector<double> x_max(K, INFINITY), alpha(K - 1, INFINITY);
-  for (std::size_t k = 0; k + 1 < K; ++k) {
-    const Eigen::VectorXd curvature = (p.tangent[k + 1] - p.tangent[k]).cwiseAbs() / p.ds;
-    const Eigen::VectorXd mid = p.onInterval(k, 0.5, 1);
-    for (Eigen::Index j = 0; j < curvature.size(); ++j) {
-      const double f = std::max({std::abs(p.tangent[k](j)), std::abs(p.tangent[k + 1](j)), std::abs(mid(j))});
-      if (f > 0.0) {
-        alpha[k] = std::min(alpha[k], 0.5 * a(j) / f);
-        const double v = (1.0 - kVelocityReserve) * limits.velocity(j) / f;
-        x_max[k] = std::min(x_max[k], v * v);
-        x_max[k + 1] = std::min(x_max[k + 1], v * v);
-      }
-      if (curvature(j) > 0.0) {
-        x_max[k] = std::min(x_max[k], 0.5 * a(j) / curvature(j));
-        x_max[k + 1] = std::min(x_max[k + 1], 0.5 * a(j) / curvature(j));
-      }
-    }
-    if (!std::isfinite(alpha[k])) alpha[k] = 1.0;  // a piece that does not move: any rate works
+// One limit on stage interval i: alpha u_i + beta x_i <= gamma.
+struct Row {
+  double alpha, beta, gamma;
+};
+
+// Bounds of the path's own rate where no joint limit applies (a piece whose joints do not move
+// along some interval): s_dot^2 and |s_ddot| in path units, far above any real motion.
+constexpr double kUnboundedX = 1e12, kUnboundedU = 1e12;
+// Share of the velocity and acceleration limits the rows use: between the five points of a
+// stage interval where the rows hold, the Hermite slope and the acceleration (quadratics in
+// the interval's parameter) depart from them by O(h^2) (observed up to 3e-5 of the limit on a
+// steered piece's sharp last interval), and the written rates are projected onto the RNS.
+constexpr double kLimitShare = 1.0 - 1e-3;
+// Where the rows are imposed on each stage interval, in its own parameter. The acceleration is
+// a quadratic in it there; with three points (ends, midpoint) it peaked 1.6 % above the limit
+// between them on sharply bent intervals (q''' large), with five 0.02 %.
+constexpr double kCollocation[] = {0.0, 0.25, 0.5, 0.75, 1.0};
+// Largest joint motion between two stages, rad (m): a path interval that moves a joint with an
+// acceleration limit more is
+// split into equal stage intervals, so that the limits, imposed at five points of each, hold
+// between them too to O(h^2) (a steered piece has few nodes far apart).
+constexpr double kMaxStageStep = 0.01;
+// Largest change of the tangent between two stages, relative to its size: where the Hermite
+// path bends sharply (a steered piece's last interval), q'' changes fast and the acceleration,
+// a quadratic on each stage interval, could peak between its points.
+constexpr double kMaxStageTurn = 0.02;
+
+// Position on the path of a stage: interval k of the nodes, at its parameter u in [0, 1].
+struct Stage {
+  std::size_t k;
+  double u, s;
+};
+
+std::vector<Stage> stageGrid(const PathPiece& p, const TimingLimits& limits) {
+  std::vector<Stage> stages;
+  // Joints with an acceleration limit (not the wheels, whose angles run far and whose limits
+  // are speed and torque).
+  const Eigen::ArrayXd counted = limits.acceleration.array().isFinite().cast<double>();
+  for (std::size_t k = 0; k + 1 < p.q.size(); ++k) {
+    const double moved = ((p.q[k + 1] - p.q[k]).array().abs() * counted).maxCoeff();
+    const double rate = std::max((p.tangent[k].array().abs() * counted).maxCoeff(),
+                                 (p.tangent[k + 1].array().abs() * counted).maxCoeff());
+    const double turned = rate > 0.0 ? ((p.tangent[k + 1] - p.tangent[k]).array().abs() * counted).maxCoeff() / rate : 0.0;
+    const int m = std::max({1, static_cast<int>(std::ceil(moved / kMaxStageStep)),
+                            static_cast<int>(std::ceil(turned / kMaxStageTurn))});
+    for (int i = 0; i < m; ++i) stages.push_back({k, static_cast<double>(i) / m, p.ds * (static_cast<double>(k) + static_cast<double>(i) / m)});
   }
-  std::vector<double> x(K);
-  const auto passes = [&] {
-    x[0] = 0.0;
-    for (std::size_t k = 0; k + 1 < K; ++k) x[k + 1] = std::min(x_max[k + 1], x[k] + 2.0 * alpha[k] * p.ds);
-    x[K - 1] = 0.0;
-    for (std::size_t k = K - 1; k > 0; --k) x[k - 1] = std::min(x[k - 1], x[k] + 2.0 * alpha[k - 1] * p.ds);
+  stages.push_back({p.q.size() - 2, 1.0, p.length()});
+  return stages;
+}
+
+// Every limit of the stage interval [a, b] (see the header), for the joints whose limit is
+// finite.
+void intervalRows(const PathPiece& p, const Stage& a, const Stage& b, const TimingLimits& limits, const RobotModel* model,
+                  Workspace* ws, std::vector<Row>& rows, Eigen::VectorXd& tau_a, Eigen::VectorXd& tau_b) {
+  rows.clear();
+  rows.push_back({0.0, 1.0, kUnboundedX});
+  rows.push_back({1.0, 0.0, kUnboundedU});
+  rows.push_back({-1.0, 0.0, kUnboundedU});
+  const double two_h = 2.0 * (b.s - a.s);
+  const double u_end = b.k == a.k ? b.u : 1.0;  // b at the next node: the end of a's interval
+  const Eigen::Index n = limits.velocity.size();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  const auto both_signs = [&](double alpha, double beta, double gamma) {
+    if (alpha == 0.0 && beta == 0.0) return;  // this joint does not move here
+    rows.push_back({alpha, beta, gamma});
+    rows.push_back({-alpha, -beta, gamma});
   };
-  passes();
-  // Verification on the curve: x = s_dot^2 is linear in s on an interval, s_ddot constant, so
-  // both terms of q_ddot scale with x; lowering x on an offending interval by the excess ratio
-  // fixes it, and new passes restore continuity. Converges in a few rounds (bounded).
-  constexpr int kMaxRounds = 30;
-  for (int round = 0; round < kMaxRounds; ++round) {
-    bool changed = false;
-    for (std::size_t k = 0; k + 1 < K; ++k) {
-      const double s_ddot = (x[k + 1] - x[k]) / (2.0 * p.ds);
-      // On the interval, q' is quadratic and q'' linear in u while x is linear: each joint's
-      // q_ddot(u) is an exact quadratic, known from three points, so its maximum is exact.
-      Eigen::VectorXd acc[3];
-      double excess = 0.0;
-      for (int i = 0; i < 3; ++i) {
-        const double u = 0.5 * i, xs = x[k] + u * (x[k + 1] - x[k]);
-        acc[i] = p.onInterval(k, u, 1) * s_ddot + p.onInterval(k, u, 2) * xs;
-        excess = std::max(excess, acc[i].cwiseAbs().cwiseQuotient(a).maxCoeff());
+  for (double e : kCollocation) {
+    const double u = a.u + e * (u_end - a.u);
+    const Eigen::VectorXd q = p.onInterval(a.k, u, 0), d1 = p.onInterval(a.k, u, 1), d2 = p.onInterval(a.k, u, 2);
+    // x at the point is x_i + 2 h e u_i: a term beta x there adds 2 h e beta to alpha.
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (std::isfinite(limits.velocity(j)) && d1(j) != 0.0) {
+        const double v = kLimitShare * limits.velocity(j), w = d1(j) * d1(j);
+        rows.push_back({two_h * e * w, w, v * v});
       }
-      for (Eigen::Index j = 0; j < a.size(); ++j) {
-        const double c0 = acc[0](j), c1 = acc[1](j), c2 = acc[2](j);
-        const double A = 2.0 * (c2 - 2.0 * c1 + c0), B = 4.0 * c1 - 3.0 * c0 - c2;
-        if (A != 0.0) {
-          const double u = -B / (2.0 * A);
-          if (u > 0.0 && u < 1.0) excess = std::max(excess, std::abs(c0 + B * u + A * u * u) / a(j));
-        }
-      }
-      // Speed |q'| sqrt(x): checked at five points, the reserve covers the rest.
-      for (double u : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-        const double xs = x[k] + u * (x[k + 1] - x[k]);
-        const Eigen::VectorXd vel = p.onInterval(k, u, 1) * std::sqrt(std::max(xs, 0.0));
-        excess = std::max(excess, std::pow(vel.cwiseAbs().cwiseQuotient(limits.velocity).maxCoeff(), 2));
-      }
-      if (excess > 1.0) {
-        x_max[k] = std::min(x_max[k], x[k] / excess);
-        x_max[k + 1] = std::min(x_max[k + 1], x[k + 1] / excess);
-        alpha[k] /= excess;
-        changed = true;
-      }
+      if (std::isfinite(limits.acceleration(j))) both_signs(d1(j) + two_h * e * d2(j), d2(j), kLimitShare * limits.acceleration(j));
     }
-    if (!changed) break;
-    passes();
+    if (limits.effort.size() == 0 || !limits.effort.array().isFinite().any()) continue;
+    zeroMomentumInverseDynamics(*model, *ws, q, zero, d1, tau_a);
+    zeroMomentumInverseDynamics(*model, *ws, q, d1, d2, tau_b);
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (std::isfinite(limits.effort(j))) both_signs(tau_a(j) + two_h * e * tau_b(j), tau_b(j), limits.effort(j));
   }
-  for (std::size_t k = 0; k < K; ++k) out.s_dot[k] = std::sqrt(std::max(0.0, x[k]));
-  for (std::size_t k = 0; k + 1 < K; ++k)
-    out.t[k + 1] = out.t[k] + 2.0 * p.ds / (out.s_dot[k] + out.s_dot[k + 1]);
+}
+
+// The interval [lo, hi] of x for which some u satisfies every row: u eliminated exactly
+// (Fourier-Motzkin). A row with alpha > 0 bounds u from above, alpha < 0 from below; a pair of
+// them (weights alpha_q and -alpha_p, both positive) leaves
+// (beta_p alpha_q - beta_q alpha_p) x <= gamma_p alpha_q - gamma_q alpha_p.
+void feasibleX(const std::vector<Row>& rows, double& lo, double& hi) {
+  lo = 0.0, hi = INFINITY;
+  const auto bound = [&](double c, double d) {
+    if (c > 0.0) hi = std::min(hi, d / c);
+    else if (c < 0.0) lo = std::max(lo, d / c);
+  };
+  for (const Row& r : rows)
+    if (r.alpha == 0.0) bound(r.beta, r.gamma);
+  for (const Row& p : rows) {
+    if (p.alpha >= 0.0) continue;
+    for (const Row& q : rows)
+      if (q.alpha > 0.0) bound(p.beta * q.alpha - q.beta * p.alpha, p.gamma * q.alpha - q.gamma * p.alpha);
+  }
+}
+
+// The largest u that satisfies every row at x.
+double largestU(const std::vector<Row>& rows, double x) {
+  double u = INFINITY;
+  for (const Row& r : rows)
+    if (r.alpha > 0.0) u = std::min(u, (r.gamma - r.beta * x) / r.alpha);
+  return u;
+}
+
+TimedPiece topp(PathPiece path, const TimingLimits& limits, const RobotModel* model, Workspace* ws) {
+  TimedPiece out;
+  out.path = std::move(path);
+  const PathPiece& p = out.path;
+  if (p.q.size() < 2) {
+    out.s = out.s_dot = out.t = {0.0};
+    return out;
+  }
+  const std::vector<Stage> stages = stageGrid(p, limits);
+  const std::size_t K = stages.size();
+  std::vector<std::vector<Row>> rows(K - 1);
+  Eigen::VectorXd tau_a, tau_b;
+  for (std::size_t i = 0; i + 1 < K; ++i) intervalRows(p, stages[i], stages[i + 1], limits, model, ws, rows[i], tau_a, tau_b);
+
+  // Backward pass: the controllable set of stage i is the x from which some admissible u_i
+  // reaches the controllable set of stage i+1, x_i+1 = x_i + 2 h_i u_i; the last stage is at
+  // rest. Every row holds at (u, x) = (0, 0), so lo stays 0 and every set contains rest.
+  std::vector<double> hi(K, 0.0);
+  for (std::size_t i = K - 1; i-- > 0;) {
+    const double two_h = 2.0 * (stages[i + 1].s - stages[i].s);
+    std::vector<Row>& r = rows[i];
+    r.push_back({two_h, 1.0, hi[i + 1]});
+    r.push_back({-two_h, -1.0, 0.0});
+    double lo = 0.0;
+    feasibleX(r, lo, hi[i]);
+    hi[i] = std::max(hi[i], 0.0);
+  }
+  // Forward pass from rest: the greedy largest u that keeps x_i+1 controllable (its row is in
+  // rows[i]), clamped against rounding.
+  std::vector<double> x(K, 0.0);
+  for (std::size_t i = 0; i + 1 < K; ++i)
+    x[i + 1] = std::clamp(x[i] + 2.0 * (stages[i + 1].s - stages[i].s) * largestU(rows[i], x[i]), 0.0, hi[i + 1]);
+  x[K - 1] = 0.0;
+  out.s.resize(K);
+  out.s_dot.resize(K);
+  out.t.assign(K, 0.0);
+  for (std::size_t i = 0; i < K; ++i) out.s[i] = stages[i].s, out.s_dot[i] = std::sqrt(x[i]);
+  for (std::size_t i = 0; i + 1 < K; ++i)
+    out.t[i + 1] = out.t[i] + 2.0 * (out.s[i + 1] - out.s[i]) / (out.s_dot[i] + out.s_dot[i + 1]);
   return out;
 }
 
+}  // namespace
+
+TimedPiece timeParametrize(PathPiece path, const TimingLimits& limits) {
+  if (limits.effort.size() != 0)
+    throw std::invalid_argument("timeParametrize: effort limits need the robot model (the other overload)");
+  return topp(std::move(path), limits, nullptr, nullptr);
+}
+
+TimedPiece timeParametrize(PathPiece path, const TimingLimits& limits, const RobotModel& model, Workspace& ws) {
+  return topp(std::move(path), limits, &model, &ws);
+}
+
 void TimedPiece::evaluate(double tau, Eigen::VectorXd& q, Eigen::VectorXd& dq) const {
-  const std::size_t K = path.q.size();
-  if (K < 2 || tau <= 0.0 || tau >= duration()) {
-    q = (K < 2 || tau <= 0.0) ? path.q.front() : path.q.back();
+  if (t.size() < 2 || tau <= 0.0 || tau >= duration()) {
+    q = (t.size() < 2 || tau <= 0.0) ? path.q.front() : path.q.back();
     dq = Eigen::VectorXd::Zero(q.size());
     return;
   }
-  const std::size_t k = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), tau) - t.begin()) - 1;
-  // Constant s_ddot on the interval: s_dot grows linearly in time.
-  const double dt = t[k + 1] - t[k];
-  const double s_ddot = (s_dot[k + 1] - s_dot[k]) / dt;
-  const double local = tau - t[k];
-  const double s = std::min(path.ds * static_cast<double>(k) + s_dot[k] * local + 0.5 * s_ddot * local * local,
-                            path.length());
-  q = path.at(s);
-  dq = path.slope(s) * (s_dot[k] + s_ddot * local);
+  const std::size_t i = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), tau) - t.begin()) - 1;
+  // Constant s_ddot on the stage interval: s_dot grows linearly in time.
+  const double s_ddot = (s_dot[i + 1] - s_dot[i]) / (t[i + 1] - t[i]);
+  const double local = tau - t[i];
+  const double s_now = std::min(s[i] + s_dot[i] * local + 0.5 * s_ddot * local * local, path.length());
+  q = path.at(s_now);
+  dq = path.slope(s_now) * (s_dot[i] + s_ddot * local);
 }
 
 }  // namespace rnsplan

@@ -1,15 +1,28 @@
-// Time parametrization of a geometric path piece that starts and ends at rest: the largest
-// path speed profile s_dot(s) that keeps every joint within its velocity limit and its
-// acceleration limit, by forward-backward integration of s_dot^2 over the piece's grid
-// (the phase-plane method of Bobrow, Dubowsky & Gibson 1985, in its simple "velocity limit
-// curve + acceleration bound" form; see also Pham 2014, TOPP-RA). The path is C1 inside the
-// piece (cubic Hermite through nodes and tangents), so the velocity is continuous. The
-// profile is then verified on the Hermite curve itself (q_ddot = q' s_ddot + q'' s_dot^2 at
-// three points of every interval) and lowered where a limit would still be exceeded.
+// Time-optimal parametrization of a geometric path piece that starts and ends at rest, by
+// reachability analysis (TOPP-RA: H. Pham, Q.-C. Pham, "A New Approach to Time-Optimal Path
+// Parameterization Based on Reachability Analysis", IEEE T-RO 34(3), 2018). Along the fixed
+// path q(s), with u = s_ddot and x = s_dot^2, every limit is linear in (u, x):
+//   joint velocity      q'_j^2 x <= v_j^2
+//   joint acceleration  |q'_j u + q''_j x| <= a_j
+//   joint effort        |A_j(s) u + B_j(s) x| <= e_j,  A = Mbar(q) q', B = Mbar(q) q'' + c(q, q'),
+// the last from the free-floating joint dynamics under zero momentum, tau = Mbar(q) ddq +
+// c(q, dq) (dynamics/free_floating.hpp; no gravity, so no constant term). A reaction wheel is a
+// joint like any other: its speed and torque limits are its velocity and effort rows. On each
+// stage interval [s_i, s_i+1] (the piece's nodes, finer where they lie far apart) u is constant
+// (x linear in s) and the rows are imposed at its ends and three interior points, with x there
+// written in (u_i, x_i) (the paper's "first-order interpolation" discretization, plus the
+// interior points). The backward pass computes the controllable sets [lo_i, hi_i] of x (each a
+// 2-variable LP, solved exactly by eliminating u: every pair of a lower and an upper bound on
+// u gives a bound on x, Fourier-Motzkin); the forward pass takes the largest u that stays
+// controllable. Only the timing changes: the
+// geometric path (cubic Hermite through nodes and tangents, C1) is kept as it is, so the
+// attitude a driftless path produces is the same however it is timed (PHYSICS.md sec. 2).
 #pragma once
 
 #include <Eigen/Core>
 #include <vector>
+
+#include "dynamics/workspace.hpp"
 
 namespace rnsplan {
 
@@ -27,19 +40,29 @@ struct PathPiece {
 };
 
 struct TimingLimits {
-  Eigen::VectorXd velocity;      // per joint, > 0 (rad/s or m/s)
-  Eigen::VectorXd acceleration;  // per joint, > 0 (rad/s^2 or m/s^2)
+  // Per joint, > 0; INFINITY where a joint has no such limit (rad/s, rad/s^2, N m; m/s, m/s^2, N).
+  Eigen::VectorXd velocity;
+  Eigen::VectorXd acceleration;
+  // Per joint, > 0 or INFINITY; empty: no effort rows (and no dynamics needed).
+  Eigen::VectorXd effort;
 };
 
-// s_dot at every node (0 at both ends) and the time at every node.
+// The timing at its stages: path parameter s, s_dot (0 at both ends) and time t. Stages are
+// the path's nodes, with path intervals that move an acceleration-limited joint by more than
+// 0.01 rad split evenly.
 struct TimedPiece {
   PathPiece path;
-  std::vector<double> s_dot, t;
+  std::vector<double> s, s_dot, t;
   double duration() const { return t.empty() ? 0.0 : t.back(); }
   // Position and velocity at time tau in [0, duration()].
   void evaluate(double tau, Eigen::VectorXd& q, Eigen::VectorXd& dq) const;
 };
 
+// Velocity and acceleration limits only (limits.effort must be empty).
 TimedPiece timeParametrize(PathPiece path, const TimingLimits& limits);
+
+// With effort limits too: the dynamics of `model` (the piece's q are its full configurations)
+// evaluated in ws.
+TimedPiece timeParametrize(PathPiece path, const TimingLimits& limits, const RobotModel& model, Workspace& ws);
 
 }  // namespace rnsplan
