@@ -376,7 +376,7 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
   plan.trajectory.joint_names = model.jointNames();
   plan.trajectory.dt = mission.output.dt;
 
-  // Arm joints: URDF velocity x joint_velocity_scale and the mission's acceleration; wheels:
+  // Arm joints: URDF velocity x joint_velocity_scale, the mission's acceleration and jerk; wheels:
   // their own speed limit, no acceleration limit of their own; every joint with a URDF effort
   // limit: kEffortShare of it, for the joint torque of the free-floating dynamics (a wheel's
   // torque includes its coupling with the arm).
@@ -384,6 +384,7 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
   limits.velocity.resize(n);
   limits.acceleration.resize(n);
   limits.effort.resize(n);
+  limits.jerk.resize(n);
   for (int j = 0; j < n; ++j) {
     const Body& b = model.jointBody(j);
     const double v = b.velocity_limit > 0.0 ? b.velocity_limit : kDefaultVelocityLimit;
@@ -391,6 +392,7 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
     limits.velocity(j) = wheel ? v : v * mission.limits.joint_velocity_scale;
     limits.acceleration(j) = wheel ? INFINITY : mission.limits.joint_acceleration_rad_s2;
     limits.effort(j) = b.effort_limit > 0.0 ? kEffortShare * b.effort_limit : INFINITY;
+    limits.jerk(j) = wheel ? INFINITY : mission.limits.joint_jerk_rad_s3;
   }
 
   const Eigen::Matrix3d R_IB = scene.X_IB_start.linear();
@@ -631,6 +633,7 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
   for (int j : scene.wheels) spec.is_wheel[j] = true;
   spec.velocity_scale = mission.limits.joint_velocity_scale;
   spec.acceleration = mission.limits.joint_acceleration_rad_s2;
+  spec.jerk = mission.limits.joint_jerk_rad_s3;
   SampleLimits all_limits;
   for (std::size_t t = 0; t < plan.tasks.size(); ++t) {
     TaskReport& r = plan.tasks[t];
@@ -759,6 +762,7 @@ nlohmann::json reportJson(const Mission& mission, const MissionPlan& plan) {
   nlohmann::json fractions;
   const SampleLimits& l = plan.limit_fractions;
   for (const auto& [name, peak] : {std::pair{"velocity", &l.velocity_fraction}, std::pair{"acceleration", &l.acceleration_fraction},
+                                   std::pair{"jerk", &l.jerk_fraction},
                                    std::pair{"effort", &l.effort_fraction}, std::pair{"wheel_speed", &l.wheel_speed_fraction},
                                    std::pair{"wheel_torque", &l.wheel_torque_fraction}})
     fractions[name] = {{"fraction", peak->value},

@@ -14,9 +14,9 @@
 // (a) Reference motion: on each sample interval [t_k, t_k+1] the cubic Hermite polynomial
 //     through (q_k, dq_k) and (q_k+1, dq_k+1); its second derivative gives ddq. It reproduces
 //     the CSV's q and dq exactly at every sample, and it assumes no smoothness the file does not
-//     have: rnsplan's trajectories are only C1 (phase-plane timing of a C1 path, so ddq jumps
-//     at path nodes between samples); a C2 fit would smooth those jumps away at the price of
-//     leaving the samples' dq. The planner integrates its own attitude prediction along the
+//     have: a C2 fit would smooth acceleration jumps away at the price of leaving the samples'
+//     dq. (rnsplan's own trajectories have a continuous, jerk-bounded acceleration apart from
+//     small steps of q'' s_dot^2 at the nodes of their C1 path, trajectory/time_parametrization.) The planner integrates its own attitude prediction along the
 //     same interpolant, so a disagreement between the two is physics, not interpolation.
 // (b) Torques: at (q, dq, ddq) of the reference and zero momentum, nu0 = -Hb^-1 Hbm dq, the
 //     base rows of [H][dnu0; ddq] + C = [0; tau] give Hb dnu0 = -Hbm ddq - C_b and RNEA the

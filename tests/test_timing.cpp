@@ -4,6 +4,7 @@
 // solved for the zero-momentum joint forces), the attitude of one path timed two ways, effort
 // limits that bind on a mission built for it, and plan/simulate agreement on what was written.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include "planners/mission_planner.hpp"
 #include "planners/trajectory_simulation.hpp"
 #include "random_robot.hpp"
+#include "trajectory/csv_reader.hpp"
 #include "trajectory/time_parametrization.hpp"
 
 namespace rnsplan {
@@ -143,6 +145,51 @@ TEST(Topp, RetimingLeavesTheAttitudeUnchanged) {
   ASSERT_GT(turned, 1e-3);  // the path does rotate the base
   EXPECT_LT(Eigen::AngleAxisd(inTime(a).inverse() * in_s).angle(), 1e-9);
   EXPECT_LT(Eigen::AngleAxisd(inTime(b).inverse() * in_s).angle(), 1e-9);
+  lim.jerk = Eigen::VectorXd::Constant(model->numJoints(), 1.0);  // and a third, jerk-smoothed
+  EXPECT_LT(Eigen::AngleAxisd(inTime(timeParametrize(path, lim, *model, ws)).inverse() * in_s).angle(), 1e-9);
+}
+
+// Largest change of the mean acceleration between neighbouring intervals of samples taken
+// every dt, over the joints, and the largest mean acceleration / a.
+void accelerationSteps(const TimedPiece& p, double dt, double& step, double& peak) {
+  Eigen::VectorXd q, dq, dq_prev, a, a_prev;
+  step = peak = 0.0;
+  p.evaluate(0.0, q, dq_prev);
+  for (int i = 1; i * dt <= p.duration() + dt; ++i) {
+    p.evaluate(i * dt, q, dq);
+    a = (dq - dq_prev) / dt;
+    peak = std::max(peak, a.cwiseAbs().maxCoeff());
+    if (i > 1) step = std::max(step, (a - a_prev).cwiseAbs().maxCoeff());
+    a_prev = a, dq_prev = dq;
+  }
+}
+
+TEST(Topp, JerkWindowMakesTheAccelerationContinuous) {
+  RNSPLAN_LOAD_SHIPPED_OR_SKIP(model, "servicer7");
+  const PathPiece path = curvedArmPath(*model);
+  TimingLimits lim = armLimits(*model);  // a = 0.5 rad/s^2
+  const double dt = 0.01, jerk = 2.0;
+  double raw_step = 0.0, raw_peak = 0.0, step = 0.0, peak = 0.0;
+  const TimedPiece raw = timeParametrize(path, lim);
+  accelerationSteps(raw, dt, raw_step, raw_peak);
+  lim.jerk = Eigen::VectorXd::Constant(model->numJoints(), jerk);
+  const TimedPiece smooth = timeParametrize(path, lim);
+  EXPECT_NEAR(smooth.window, 2.0 * 0.5 / jerk, 1e-15);
+  accelerationSteps(smooth, dt, step, peak);
+  // Interval means of a jerk-bounded acceleration differ by at most J dt between neighbours;
+  // the dominant term q' s_dddot is within J, the curvature terms of this smooth path add a few
+  // per cent (observed 0.6 J dt). The raw TOPP-RA profile switches s_ddot at once: ~2 a.
+  EXPECT_LE(step, jerk * dt);
+  EXPECT_GT(raw_step, 10.0 * jerk * dt);
+  EXPECT_LE(peak, 0.5 * (1.0 + 1e-9));  // the limits still hold (on the interval means)
+  Eigen::VectorXd q, dq;
+  for (double t = 0.0; t <= smooth.duration(); t += 1e-3) {
+    smooth.evaluate(t, q, dq);
+    for (int j = 0; j < 7; ++j) EXPECT_LE(std::abs(dq(j)), lim.velocity(j) * (1.0 + 1e-9));
+  }
+  smooth.evaluate(smooth.duration(), q, dq);
+  EXPECT_EQ(q, path.q.back());
+  EXPECT_EQ(dq.norm(), 0.0);
 }
 
 // ---- missions ----------------------------------------------------------------------------
@@ -202,6 +249,33 @@ TEST_F(TimedMission, EffortLimitsBindOnAMissionWithWeakJoints) {
   // The same path: the steered search does not see the limits, only the timing does.
   EXPECT_EQ(a.trajectory.samples.back().q, b.trajectory.samples.back().q);
   EXPECT_NEAR(a.attitude_error_rad_max, b.attitude_error_rad_max, 1e-9);
+}
+
+TEST_F(TimedMission, WrittenAccelerationIsContinuousThroughPathJoins) {
+  // servicer7-reach-handle: several path pieces, each from rest to rest (a task boundary is
+  // such a join too). The CSV's rates, differentiated over each sample interval: neighbouring
+  // mean accelerations differ by at most J dt where the jerk is within J
+  // (limits.joint_jerk_rad_s3, default 2 rad/s^3), plus what the path's curvature adds (its q''
+  // steps at the nodes of the C1 Hermite path); observed 0.52 J dt. The TOPP-RA profile alone
+  // switches s_ddot at once: steps of 0.185 rad/s^2 (9 J dt), the former timing 0.093.
+  const std::string mission = kSource + "/missions/servicer7-reach-handle.json";
+  const fs::path out = dir_ / "reach";
+  const std::string cmd = std::string(RNSPLAN_CLI) + " plan " + mission + " -o " + out.string() + " --quiet --time-limit 600";
+  ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0);
+  const Mission m = parseMissionFile(mission);
+  const RobotModel model = *loadMissionScene(m).model;
+  const TrajectoryFile file = readTrajectoryCsv((out / "trajectory.csv").string(), model.jointNames());
+  const std::vector<TrajectorySample>& S = file.trajectory.samples;
+  ASSERT_GT(S.size(), 100u);
+  const double J = m.limits.joint_jerk_rad_s3, dt = m.output.dt;
+  double step = 0.0;
+  Eigen::VectorXd a_prev;
+  for (std::size_t i = 1; i < S.size(); ++i) {
+    const Eigen::VectorXd a = (S[i].dq - S[i - 1].dq) / (S[i].t - S[i - 1].t);
+    if (i > 1) step = std::max(step, (a - a_prev).cwiseAbs().maxCoeff());
+    a_prev = a;
+  }
+  EXPECT_LE(step, J * dt);
 }
 
 }  // namespace

@@ -452,12 +452,14 @@ Mission::Reaction parseReaction(const Reader& r, const json& j, const std::strin
 }
 
 Mission::Limits parseLimits(const Reader& r, const json& j, const std::string& p) {
-  r.object(j, p, {"joint_velocity_scale", "joint_acceleration_rad_s2"});
+  r.object(j, p, {"joint_velocity_scale", "joint_acceleration_rad_s2", "joint_jerk_rad_s3"});
   Mission::Limits out;
   if (const json* v = Reader::find(j, "joint_velocity_scale"))
     out.joint_velocity_scale = r.inRange(*v, child(p, "joint_velocity_scale"), limits::kVelocityScale);
   if (const json* v = Reader::find(j, "joint_acceleration_rad_s2"))
     out.joint_acceleration_rad_s2 = r.inRange(*v, child(p, "joint_acceleration_rad_s2"), limits::kJointAcceleration);
+  if (const json* v = Reader::find(j, "joint_jerk_rad_s3"))
+    out.joint_jerk_rad_s3 = r.inRange(*v, child(p, "joint_jerk_rad_s3"), limits::kJointJerk);
   return out;
 }
 

@@ -104,6 +104,10 @@ struct Mission {
   struct Limits {
     double joint_velocity_scale = 1.0;       // fraction of each URDF velocity limit, (0, 1]
     double joint_acceleration_rad_s2 = 1.0;  // rad/s^2 (m/s^2 for prismatic joints), > 0
+    // rad/s^3 (m/s^3), > 0: bounds the rate of change of the arm joints' acceleration (the
+    // timing's smoothing window is 2 joint_acceleration_rad_s2 / joint_jerk_rad_s3).
+    double joint_jerk_rad_s3 = kDefaultJointJerk;
+    static constexpr double kDefaultJointJerk = 2.0;
   };
 
   struct Planner {

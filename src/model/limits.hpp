@@ -76,6 +76,8 @@ inline constexpr NumberRange kVelocityScale{1e-4, 1.0, "", "a fraction of the UR
 // Joint accelerations.
 inline constexpr NumberRange kJointAcceleration{
     1e-4, kInfinity, "rad/s^2 (m/s^2 for prismatic joints)", "lower, a maneuver takes hours and millions of samples"};
+inline constexpr NumberRange kJointJerk{
+    1e-4, kInfinity, "rad/s^3 (m/s^3 for prismatic joints)", "lower, every start and stop takes hours"};
 // Sample period of the exported trajectory.
 // Above, the plan's own check refuses samples too coarse to hold the attitude (a 2 s period
 // on servicer7); the bound keeps a period such as 1e300 s from making a one-row trajectory.

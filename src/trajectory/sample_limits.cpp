@@ -12,6 +12,7 @@ void SampleLimits::merge(const SampleLimits& o) {
   position_excess.offer(o.position_excess.value, o.position_excess.joint);
   velocity_fraction.offer(o.velocity_fraction.value, o.velocity_fraction.joint);
   acceleration_fraction.offer(o.acceleration_fraction.value, o.acceleration_fraction.joint);
+  jerk_fraction.offer(o.jerk_fraction.value, o.jerk_fraction.joint);
   effort_fraction.offer(o.effort_fraction.value, o.effort_fraction.joint);
   wheel_speed_fraction.offer(o.wheel_speed_fraction.value, o.wheel_speed_fraction.joint);
   wheel_torque_fraction.offer(o.wheel_torque_fraction.value, o.wheel_torque_fraction.joint);
@@ -21,7 +22,7 @@ SampleLimits measureSampleLimits(const RobotModel& model, Workspace& ws, const S
                                  const std::vector<TrajectorySample>& samples, std::size_t first, std::size_t last) {
   SampleLimits r;
   const int n = model.numJoints();
-  Eigen::VectorXd q_mid, dq_mid, ddq, tau;
+  Eigen::VectorXd q_mid, dq_mid, ddq, ddq_before, tau;
   for (std::size_t i = first; i <= last && i < samples.size(); ++i) {
     const TrajectorySample& s = samples[i];
     for (int j = 0; j < n; ++j) {
@@ -40,13 +41,17 @@ SampleLimits measureSampleLimits(const RobotModel& model, Workspace& ws, const S
     dq_mid = 1.5 * (s.q - a.q) / h - 0.25 * (a.dq + s.dq);
     ddq = (s.dq - a.dq) / h;
     zeroMomentumInverseDynamics(model, ws, q_mid, dq_mid, ddq, tau);
+    const bool second = i >= first + 2;  // an interval before this one in the range
     for (int j = 0; j < n; ++j) {
       if (!spec.is_wheel[j]) r.acceleration_fraction.offer(std::abs(ddq(j)) / spec.acceleration, j);
+      if (!spec.is_wheel[j] && second)
+        r.jerk_fraction.offer(std::abs(ddq(j) - ddq_before(j)) / (0.5 * (s.t - samples[i - 2].t)) / spec.jerk, j);
       const double effort = model.jointBody(j).effort_limit;
       if (effort <= 0.0) continue;
       r.effort_fraction.offer(std::abs(tau(j)) / effort, j);
       if (spec.is_wheel[j]) r.wheel_torque_fraction.offer(std::abs(tau(j)) / effort, j);
     }
+    ddq_before = ddq;
   }
   return r;
 }

@@ -42,6 +42,13 @@ Eigen::VectorXd PathPiece::at(double s) const {
   return onInterval(k, u, 0);
 }
 
+Eigen::VectorXd PathPiece::curvature(double s) const {
+  if (q.size() == 1) return Eigen::VectorXd::Zero(q[0].size());
+  double u = 0.0;
+  const std::size_t k = intervalOf(*this, s, u);
+  return onInterval(k, u, 2);
+}
+
 Eigen::VectorXd PathPiece::slope(double s) const {
   if (q.size() == 1) return Eigen::VectorXd::Zero(q[0].size());
   double u = 0.0;
@@ -165,9 +172,9 @@ double largestU(const std::vector<Row>& rows, double x) {
   return u;
 }
 
-TimedPiece topp(PathPiece path, const TimingLimits& limits, const RobotModel* model, Workspace* ws) {
+TimedPiece topp(const PathPiece& path, const TimingLimits& limits, const RobotModel* model, Workspace* ws) {
   TimedPiece out;
-  out.path = std::move(path);
+  out.path = path;
   const PathPiece& p = out.path;
   if (p.q.size() < 2) {
     out.s = out.s_dot = out.t = {0.0};
@@ -207,16 +214,110 @@ TimedPiece topp(PathPiece path, const TimingLimits& limits, const RobotModel* mo
   return out;
 }
 
+// The TOPP-RA profile at time tau, at rest before 0 and after its end: s, s_dot, s_ddot and
+// the integral of s over [0, tau] (s is quadratic in time on each stage interval).
+struct RawState {
+  double s, s_dot, s_ddot, integral;
+};
+
+RawState rawState(const TimedPiece& p, double tau) {
+  if (tau <= 0.0) return {0.0, 0.0, 0.0, 0.0};
+  const double end = p.t.back(), L = p.s.back();
+  if (tau >= end) return {L, 0.0, 0.0, p.s_integral.back() + L * (tau - end)};
+  const std::size_t i = static_cast<std::size_t>(std::upper_bound(p.t.begin(), p.t.end(), tau) - p.t.begin()) - 1;
+  const double u = (p.s_dot[i + 1] - p.s_dot[i]) / (p.t[i + 1] - p.t[i]), l = tau - p.t[i];
+  return {p.s[i] + p.s_dot[i] * l + 0.5 * u * l * l, p.s_dot[i] + u * l, u,
+          p.s_integral[i] + p.s[i] * l + 0.5 * p.s_dot[i] * l * l + u * l * l * l / 6.0};
+}
+
+void integrateProfile(TimedPiece& p) {
+  p.s_integral.assign(p.t.size(), 0.0);
+  for (std::size_t i = 0; i + 1 < p.t.size(); ++i) {
+    const double l = p.t[i + 1] - p.t[i], u = (p.s_dot[i + 1] - p.s_dot[i]) / l;
+    p.s_integral[i + 1] = p.s_integral[i] + p.s[i] * l + 0.5 * p.s_dot[i] * l * l + u * l * l * l / 6.0;
+  }
+}
+
+// Window of the moving average that bounds the jerk (see the header): 2 a_j / j_max_j, the
+// largest over the joints that have both limits; 0 when none has.
+double smoothingWindow(const TimingLimits& limits) {
+  double window = 0.0;
+  for (Eigen::Index j = 0; j < limits.jerk.size(); ++j)
+    if (std::isfinite(limits.acceleration(j)) && std::isfinite(limits.jerk(j)))
+      window = std::max(window, 2.0 * limits.acceleration(j) / limits.jerk(j));
+  return window;
+}
+
+// Peak fractions of the followed profile: velocity, and the larger of acceleration and effort,
+// on a time grid of kCheckSteps points per smoothing window and at most kCheckStep apart (the
+// averaged acceleration peaks narrowly where the path bends sharply; samples 10 ms apart
+// measure their intervals' means, which such a grid bounds).
+constexpr int kCheckSteps = 32;
+constexpr double kCheckStep = 2e-3;
+void peakFractions(const TimedPiece& p, const TimingLimits& limits, const RobotModel* model, Workspace* ws, double& velocity,
+                   double& dynamic) {
+  velocity = dynamic = 0.0;
+  const bool effort = limits.effort.size() != 0 && limits.effort.array().isFinite().any();
+  Eigen::VectorXd q, dq, ddq, tau;
+  const double h = std::min(p.window / kCheckSteps, kCheckStep);
+  for (double t = 0.0; t < p.duration(); t += h) {
+    p.evaluate(t, q, dq, ddq);
+    velocity = std::max(velocity, dq.cwiseAbs().cwiseQuotient(limits.velocity).maxCoeff());
+    dynamic = std::max(dynamic, ddq.cwiseAbs().cwiseQuotient(limits.acceleration).maxCoeff());
+    if (!effort) continue;
+    zeroMomentumInverseDynamics(*model, *ws, q, dq, ddq, tau);
+    dynamic = std::max(dynamic, tau.cwiseAbs().cwiseQuotient(limits.effort).maxCoeff());
+  }
+}
+
+// What the smoothed profile may use of each limit; above it the TOPP-RA limits are lowered by
+// the excess and the piece timed again, at most kSmoothingRounds times.
+constexpr double kSmoothedShare = 1.0 - 5e-4;
+constexpr int kSmoothingRounds = 6;
+
+TimedPiece timed(const PathPiece& path, const TimingLimits& limits, const RobotModel* model, Workspace* ws) {
+  const double window = smoothingWindow(limits);
+  TimingLimits scaled = limits;
+  TimedPiece out;
+  for (int round = 0;; ++round) {
+    out = topp(path, scaled, model, ws);
+    out.window = window;
+    integrateProfile(out);
+    if (window == 0.0 || round == kSmoothingRounds) return out;
+    double velocity = 0.0, dynamic = 0.0;
+    peakFractions(out, limits, model, ws, velocity, dynamic);
+    if (velocity <= kSmoothedShare && dynamic <= kSmoothedShare) return out;
+    if (velocity > kSmoothedShare) scaled.velocity *= kSmoothedShare / velocity;
+    if (dynamic > kSmoothedShare) {
+      scaled.acceleration *= kSmoothedShare / dynamic;
+      if (scaled.effort.size() != 0) scaled.effort *= kSmoothedShare / dynamic;
+    }
+  }
+}
+
 }  // namespace
 
 TimedPiece timeParametrize(PathPiece path, const TimingLimits& limits) {
   if (limits.effort.size() != 0)
     throw std::invalid_argument("timeParametrize: effort limits need the robot model (the other overload)");
-  return topp(std::move(path), limits, nullptr, nullptr);
+  return timed(path, limits, nullptr, nullptr);
 }
 
 TimedPiece timeParametrize(PathPiece path, const TimingLimits& limits, const RobotModel& model, Workspace& ws) {
-  return topp(std::move(path), limits, &model, &ws);
+  return timed(path, limits, &model, &ws);
+}
+
+void TimedPiece::profile(double tau, double& s_now, double& sd, double& sdd) const {
+  const RawState b = rawState(*this, tau);
+  if (window <= 0.0) {
+    s_now = b.s, sd = b.s_dot, sdd = b.s_ddot;
+  } else {
+    // Moving average of s over [tau - window, tau]: its rate is the mean of s_dot there, its
+    // acceleration the difference of s_dot across the window over the window.
+    const RawState a = rawState(*this, tau - window);
+    s_now = (b.integral - a.integral) / window, sd = (b.s - a.s) / window, sdd = (b.s_dot - a.s_dot) / window;
+  }
+  s_now = std::clamp(s_now, 0.0, path.length());
 }
 
 void TimedPiece::evaluate(double tau, Eigen::VectorXd& q, Eigen::VectorXd& dq) const {
@@ -225,13 +326,21 @@ void TimedPiece::evaluate(double tau, Eigen::VectorXd& q, Eigen::VectorXd& dq) c
     dq = Eigen::VectorXd::Zero(q.size());
     return;
   }
-  const std::size_t i = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), tau) - t.begin()) - 1;
-  // Constant s_ddot on the stage interval: s_dot grows linearly in time.
-  const double s_ddot = (s_dot[i + 1] - s_dot[i]) / (t[i + 1] - t[i]);
-  const double local = tau - t[i];
-  const double s_now = std::min(s[i] + s_dot[i] * local + 0.5 * s_ddot * local * local, path.length());
+  double s_now, sd, sdd;
+  profile(tau, s_now, sd, sdd);
   q = path.at(s_now);
-  dq = path.slope(s_now) * (s_dot[i] + s_ddot * local);
+  dq = path.slope(s_now) * sd;
+}
+
+void TimedPiece::evaluate(double tau, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) const {
+  evaluate(tau, q, dq);
+  if (t.size() < 2 || tau <= 0.0 || tau >= duration()) {
+    ddq = Eigen::VectorXd::Zero(q.size());
+    return;
+  }
+  double s_now, sd, sdd;
+  profile(tau, s_now, sd, sdd);
+  ddq = path.curvature(s_now) * (sd * sd) + path.slope(s_now) * sdd;
 }
 
 }  // namespace rnsplan

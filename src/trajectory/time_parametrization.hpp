@@ -33,6 +33,7 @@ struct PathPiece {
   std::vector<Eigen::VectorXd> tangent;
   Eigen::VectorXd at(double s) const;     // Hermite position at s in [0, ds (K-1)]
   Eigen::VectorXd slope(double s) const;  // Hermite dq/ds at s
+  Eigen::VectorXd curvature(double s) const;  // Hermite d2q/ds2 at s (of the interval that holds s)
   // d^order q / ds^order (order 0, 1, 2) on interval k at u in [0, 1], the interval's own
   // polynomial at both ends (q'' jumps at the nodes).
   Eigen::VectorXd onInterval(std::size_t k, double u, int order) const;
@@ -45,18 +46,37 @@ struct TimingLimits {
   Eigen::VectorXd acceleration;
   // Per joint, > 0 or INFINITY; empty: no effort rows (and no dynamics needed).
   Eigen::VectorXd effort;
+  // Per joint, > 0 or INFINITY (rad/s^3, m/s^3); empty: none (the TOPP-RA profile as it is).
+  Eigen::VectorXd jerk;
 };
 
-// The timing at its stages: path parameter s, s_dot (0 at both ends) and time t. Stages are
-// the path's nodes, with path intervals that move an acceleration-limited joint by more than
-// 0.01 rad split evenly.
+// The timing at its stages: path parameter s, s_dot (0 at both ends) and time t of the TOPP-RA
+// profile. Stages are the path's nodes, with path intervals that move an acceleration-limited
+// joint by more than 0.01 rad split evenly. The profile followed is that one's moving average
+// over `window` seconds (0: none): s_f(t) = (1/T) int_{t-T}^{t} s(r) dr, so s_dot_f is the mean
+// of s_dot over the window and s_ddot_f = (s_dot(t) - s_dot(t - T)) / T is continuous, with
+// jerk s_dddot_f = (s_ddot(t) - s_ddot(t - T)) / T: starting and ending at rest with zero
+// acceleration, a piece joins the next one with continuous acceleration.
 struct TimedPiece {
   PathPiece path;
   std::vector<double> s, s_dot, t;
-  double duration() const { return t.empty() ? 0.0 : t.back(); }
-  // Position and velocity at time tau in [0, duration()].
+  double window = 0.0;
+  std::vector<double> s_integral;  // integral of s over [0, t_i] at every stage
+  double duration() const { return t.empty() ? 0.0 : t.back() + window; }
+  // The followed profile at time tau (any tau: at rest before 0 and after the end).
+  void profile(double tau, double& s, double& s_dot, double& s_ddot) const;
+  // Position, velocity (and acceleration) at time tau in [0, duration()].
   void evaluate(double tau, Eigen::VectorXd& q, Eigen::VectorXd& dq) const;
+  void evaluate(double tau, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) const;
 };
+
+// Jerk. With jerk limits the window is T = max_j 2 a_j / j_j over the joints with both limits:
+// a joint acceleration q' s_ddot within +-a_j changes by at most 2 a_j over a window, so its
+// dominant jerk term q' s_dddot stays within j_j (the terms of the path's curvature,
+// 3 q'' s_dot s_ddot + q''' s_dot^3, come on top). The average can exceed a limit the raw
+// profile met (it takes s_dot from around the point): checked on a grid of 32 points per
+// window (at most 2 ms apart), and where a limit is exceeded the piece is timed again with that limit lowered by
+// the excess (at most 6 times).
 
 // Velocity and acceleration limits only (limits.effort must be empty).
 TimedPiece timeParametrize(PathPiece path, const TimingLimits& limits);
