@@ -172,20 +172,34 @@ double largestU(const std::vector<Row>& rows, double x) {
   return u;
 }
 
-TimedPiece topp(const PathPiece& path, const TimingLimits& limits, const RobotModel* model, Workspace* ws) {
+// The limit rows of every stage interval of a piece, built once (the inverse dynamics is their
+// cost); each timing round scales them.
+struct PieceRows {
+  std::vector<Stage> stages;
+  std::vector<std::vector<Row>> rows;
+};
+
+PieceRows pieceRows(const PathPiece& p, const TimingLimits& limits, const RobotModel* model, Workspace* ws) {
+  PieceRows out;
+  out.stages = stageGrid(p, limits);
+  out.rows.resize(out.stages.size() - 1);
+  Eigen::VectorXd tau_a, tau_b;
+  for (std::size_t i = 0; i + 1 < out.stages.size(); ++i)
+    intervalRows(p, out.stages[i], out.stages[i + 1], limits, model, ws, out.rows[i], tau_a, tau_b);
+  return out;
+}
+
+// TOPP-RA on the rows of `base`, every gamma of stage interval i multiplied by scale[i] (a
+// factor lambda on every limit's square of speed: velocity^2, acceleration and effort all scale
+// with s_dot^2 under a uniform slow-down).
+TimedPiece topp(const PathPiece& path, const PieceRows& base, const std::vector<double>& scale) {
   TimedPiece out;
   out.path = path;
-  const PathPiece& p = out.path;
-  if (p.q.size() < 2) {
-    out.s = out.s_dot = out.t = {0.0};
-    return out;
-  }
-  const std::vector<Stage> stages = stageGrid(p, limits);
+  const std::vector<Stage>& stages = base.stages;
   const std::size_t K = stages.size();
-  std::vector<std::vector<Row>> rows(K - 1);
-  Eigen::VectorXd tau_a, tau_b;
-  for (std::size_t i = 0; i + 1 < K; ++i) intervalRows(p, stages[i], stages[i + 1], limits, model, ws, rows[i], tau_a, tau_b);
-
+  std::vector<std::vector<Row>> rows = base.rows;
+  for (std::size_t i = 0; i + 1 < K; ++i)
+    for (Row& r : rows[i]) r.gamma *= scale[i];
   // Backward pass: the controllable set of stage i is the x from which some admissible u_i
   // reaches the controllable set of stage i+1, x_i+1 = x_i + 2 h_i u_i; the last stage is at
   // rest. Every row holds at (u, x) = (0, 0), so lo stays 0 and every set contains rest.
@@ -248,50 +262,60 @@ double smoothingWindow(const TimingLimits& limits) {
   return window;
 }
 
-// Peak fractions of the followed profile: velocity, and the larger of acceleration and effort,
-// on a time grid of kCheckSteps points per smoothing window and at most kCheckStep apart (the
-// averaged acceleration peaks narrowly where the path bends sharply; samples 10 ms apart
-// measure their intervals' means, which such a grid bounds).
+// Where the followed profile exceeds kSmoothedShare of a limit (a grid of kCheckSteps points per
+// smoothing window, at most kCheckStep apart: the averaged acceleration peaks narrowly where the
+// path bends sharply), lowers the scale of the stage intervals it averages over, [t - T, t] of
+// the raw profile, by the excess (squared for velocity, which scales with s_dot). Returns
+// whether any was exceeded.
 constexpr int kCheckSteps = 32;
 constexpr double kCheckStep = 2e-3;
-void peakFractions(const TimedPiece& p, const TimingLimits& limits, const RobotModel* model, Workspace* ws, double& velocity,
-                   double& dynamic) {
-  velocity = dynamic = 0.0;
+constexpr double kSmoothedShare = 1.0 - 5e-4;
+bool lowerWhereExceeded(const TimedPiece& p, const TimingLimits& limits, const RobotModel* model, Workspace* ws,
+                        std::vector<double>& scale) {
   const bool effort = limits.effort.size() != 0 && limits.effort.array().isFinite().any();
+  std::vector<double> lower(scale.size(), 1.0);
+  bool exceeded = false;
   Eigen::VectorXd q, dq, ddq, tau;
   const double h = std::min(p.window / kCheckSteps, kCheckStep);
   for (double t = 0.0; t < p.duration(); t += h) {
     p.evaluate(t, q, dq, ddq);
-    velocity = std::max(velocity, dq.cwiseAbs().cwiseQuotient(limits.velocity).maxCoeff());
-    dynamic = std::max(dynamic, ddq.cwiseAbs().cwiseQuotient(limits.acceleration).maxCoeff());
-    if (!effort) continue;
-    zeroMomentumInverseDynamics(*model, *ws, q, dq, ddq, tau);
-    dynamic = std::max(dynamic, tau.cwiseAbs().cwiseQuotient(limits.effort).maxCoeff());
+    const double velocity = dq.cwiseAbs().cwiseQuotient(limits.velocity).maxCoeff();
+    double dynamic = ddq.cwiseAbs().cwiseQuotient(limits.acceleration).maxCoeff();
+    if (effort) {
+      zeroMomentumInverseDynamics(*model, *ws, q, dq, ddq, tau);
+      dynamic = std::max(dynamic, tau.cwiseAbs().cwiseQuotient(limits.effort).maxCoeff());
+    }
+    if (velocity <= kSmoothedShare && dynamic <= kSmoothedShare) continue;
+    exceeded = true;
+    const double factor = std::min(std::min(1.0, std::pow(kSmoothedShare / velocity, 2)), kSmoothedShare / dynamic);
+    const auto stage = [&](double time) {
+      const auto it = std::upper_bound(p.t.begin(), p.t.end(), time);
+      return std::min(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - p.t.begin() - 1, 0)), scale.size() - 1);
+    };
+    for (std::size_t i = stage(t - p.window); i <= stage(t); ++i) lower[i] = std::min(lower[i], factor);
   }
+  for (std::size_t i = 0; i < scale.size(); ++i) scale[i] *= lower[i];
+  return exceeded;
 }
 
-// What the smoothed profile may use of each limit; above it the TOPP-RA limits are lowered by
-// the excess and the piece timed again, at most kSmoothingRounds times.
-constexpr double kSmoothedShare = 1.0 - 5e-4;
-constexpr int kSmoothingRounds = 6;
+// Most timing rounds of one piece (the first, then re-timings with lowered scales).
+constexpr int kSmoothingRounds = 10;
 
 TimedPiece timed(const PathPiece& path, const TimingLimits& limits, const RobotModel* model, Workspace* ws) {
+  if (path.q.size() < 2) {
+    TimedPiece out;
+    out.path = path;
+    out.s = out.s_dot = out.t = out.s_integral = {0.0};
+    return out;
+  }
   const double window = smoothingWindow(limits);
-  TimingLimits scaled = limits;
-  TimedPiece out;
+  const PieceRows base = pieceRows(path, limits, model, ws);
+  std::vector<double> scale(base.rows.size(), 1.0);
   for (int round = 0;; ++round) {
-    out = topp(path, scaled, model, ws);
+    TimedPiece out = topp(path, base, scale);
     out.window = window;
     integrateProfile(out);
-    if (window == 0.0 || round == kSmoothingRounds) return out;
-    double velocity = 0.0, dynamic = 0.0;
-    peakFractions(out, limits, model, ws, velocity, dynamic);
-    if (velocity <= kSmoothedShare && dynamic <= kSmoothedShare) return out;
-    if (velocity > kSmoothedShare) scaled.velocity *= kSmoothedShare / velocity;
-    if (dynamic > kSmoothedShare) {
-      scaled.acceleration *= kSmoothedShare / dynamic;
-      if (scaled.effort.size() != 0) scaled.effort *= kSmoothedShare / dynamic;
-    }
+    if (window == 0.0 || round + 1 == kSmoothingRounds || !lowerWhereExceeded(out, limits, model, ws, scale)) return out;
   }
 }
 

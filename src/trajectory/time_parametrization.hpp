@@ -75,8 +75,9 @@ struct TimedPiece {
 // dominant jerk term q' s_dddot stays within j_j (the terms of the path's curvature,
 // 3 q'' s_dot s_ddot + q''' s_dot^3, come on top). The average can exceed a limit the raw
 // profile met (it takes s_dot from around the point): checked on a grid of 32 points per
-// window (at most 2 ms apart), and where a limit is exceeded the piece is timed again with that limit lowered by
-// the excess (at most 6 times).
+// window (at most 2 ms apart), and where a limit is exceeded the stage intervals that the
+// average takes there are timed again with their limits lowered by the excess (at most 10
+// rounds), the rest of the piece keeping its speed.
 
 // Velocity and acceleration limits only (limits.effort must be empty).
 TimedPiece timeParametrize(PathPiece path, const TimingLimits& limits);
