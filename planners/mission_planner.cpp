@@ -107,7 +107,7 @@ Eigen::VectorXd maxAbsQuadratic(const Eigen::VectorXd& f0, const Eigen::VectorXd
   return m;
 }
 
-// The cubic Hermite interpolant of the samples (q, dq) on the interval that holds time t.
+// The cubic Hermite interpolant of the samples (q, dq) on the interval [t_i-1, t_i], i >= 1.
 PathPiece sampleInterval(const std::vector<TrajectorySample>& S, std::size_t i) {
   PathPiece interval;
   interval.ds = S[i].t - S[i - 1].t;
@@ -116,6 +116,7 @@ PathPiece sampleInterval(const std::vector<TrajectorySample>& S, std::size_t i) 
   return interval;
 }
 
+// Joint positions of the samples' cubic interpolant at time t (the last sample's after it).
 Eigen::VectorXd sampledPosition(const std::vector<TrajectorySample>& S, double t) {
   std::size_t i = 1;
   while (i + 1 < S.size() && S[i].t < t) ++i;
@@ -556,7 +557,7 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
   // samples, RK4 steps of at most kMeasureStep, the error taken after every step, so a coarse
   // output.dt shows what happens between samples), then the base position from the fixed CoM,
   // and the clearance of every sample.
-  const std::vector<TrajectorySample>& S_all = plan.trajectory.samples;
+  const std::vector<TrajectorySample>& S = plan.trajectory.samples;
   const int substeps = std::max(1, static_cast<int>(std::ceil(dt / kMeasureStep - 1e-9)));
   Eigen::Quaterniond att = held;
   plan.clearance_m_min = INFINITY;
@@ -600,8 +601,8 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
   const auto intervalClearance = [&](std::size_t i) {
     if (systems.empty() || !std::isfinite(sample_clearance[i])) return sample_clearance[i];
     const RnsSystem& sys = *systems.front();
-    const PathPiece cubic = sampleInterval(S_all, i);
-    const Eigen::Quaterniond att_mid = S_all[i - 1].q_IB.slerp(0.5, S_all[i].q_IB);
+    const PathPiece cubic = sampleInterval(S, i);
+    const Eigen::Quaterniond att_mid = S[i - 1].q_IB.slerp(0.5, S[i].q_IB);
     std::function<double(double, double, double, double, int)> bound = [&](double u0, double u1, double c0, double c1,
                                                                             int halvings) {
       const double h = cubic.ds;
@@ -626,7 +627,6 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
   // Verification of the written samples, task by task: "solved" is what `simulate` reading
   // them would say. The goal at the task's end (the samples' cubic interpolant there), the
   // attitude tolerance, clearance >= padding at the samples and between them, every limit.
-  const auto& S = S_all;
   const double tolerance = mission.reaction.attitude_tolerance_rad;
   SampleLimitSpec spec;
   spec.is_wheel.assign(n, false);
@@ -662,8 +662,6 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
       plan.solved = false;
       r.reason = "the written samples " + std::move(reason);
     };
-    // The written samples are the product: where their interpolation leaves the null space by
-    // more than the tolerance (a coarse output.dt), the task is not solved.
     const SampleLimits limits_here = measureSampleLimits(model, ws, spec, S, first, end);
     all_limits.merge(limits_here);
     const Eigen::VectorXd q_end = sampledPosition(S, r.end_s);
@@ -674,6 +672,8 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
                                      std::pair{&limits_here.acceleration_fraction, "acceleration"},
                                      std::pair{&limits_here.effort_fraction, "effort"}})
       if (!exceeded && peak->value > 1.0 + kLimitSlack) exceeded = peak, what = name;
+    // The written samples are the product: where their interpolation leaves the null space by
+    // more than the tolerance (a coarse output.dt), the task is not solved.
     if (r.attitude_error_rad > tolerance)
       fail("' attitude error " + shortNumber(r.attitude_error_rad) + " rad exceeds reaction.attitude_tolerance_rad " +
            shortNumber(tolerance) + ": the cubic interpolation between samples " + shortNumber(dt) +
