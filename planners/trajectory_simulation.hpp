@@ -14,9 +14,9 @@
 // (a) Reference motion: on each sample interval [t_k, t_k+1] the cubic Hermite polynomial
 //     through (q_k, dq_k) and (q_k+1, dq_k+1); its second derivative gives ddq. It reproduces
 //     the CSV's q and dq exactly at every sample, and it assumes no smoothness the file does not
-//     have: rnsplan's trajectories are only C1 (phase-plane timing of a C1 path, so ddq jumps
-//     at path nodes between samples); a C2 fit would smooth those jumps away at the price of
-//     leaving the samples' dq. The planner integrates its own attitude prediction along the
+//     have: a C2 fit would smooth acceleration jumps away at the price of leaving the samples'
+//     dq. (rnsplan's own trajectories have a continuous, jerk-bounded acceleration apart from
+//     small steps of q'' s_dot^2 at the nodes of their C1 path, trajectory/time_parametrization.) The planner integrates its own attitude prediction along the
 //     same interpolant, so a disagreement between the two is physics, not interpolation.
 // (b) Torques: at (q, dq, ddq) of the reference and zero momentum, nu0 = -Hb^-1 Hbm dq, the
 //     base rows of [H][dnu0; ddq] + C = [0; tau] give Hb dnu0 = -Hbm ddq - C_b and RNEA the
@@ -111,17 +111,22 @@ struct SimulationReport {
   // Peak |tau_j| / effort limit over the integrator steps (joints with an effort limit).
   double torque_fraction_max = 0.0;
   std::string torque_fraction_joint;
-  // The trajectory's own samples against the URDF limits: the largest distance of a q outside
-  // [lower, upper] (0 when every sample is inside; rad or m), and the largest |dq| / velocity
-  // limit (x limits.joint_velocity_scale for arm joints; wheels at their own limit).
+  // The trajectory's own samples against the limits, measured as `plan` measures them before it
+  // calls a task solved (trajectory/sample_limits.hpp): the largest distance of a q outside
+  // [lower, upper] (rad or m), the largest |dq| / velocity limit (x limits.joint_velocity_scale
+  // for arm joints; wheels at their own limit), each interval's mean acceleration against
+  // limits.joint_acceleration_rad_s2 (arm joints) and the joint forces it needs (inverse dynamics
+  // at the interval's midpoint) against every URDF effort limit; the wheels' speed and torque
+  // fractions, the same figures for the mission's wheels only (the cubic interpolant's own torque
+  // peaks are in torque_fraction_max).
   double joint_position_excess_max = 0.0;
   std::string joint_position_excess_joint;
   double joint_velocity_fraction_max = 0.0;
   std::string joint_velocity_fraction_joint;
-  // The mission's wheels: peak |speed| / velocity limit over the samples, and peak |torque| /
-  // effort limit with each interval's torque from the inverse dynamics at its midpoint under the
-  // samples' mean acceleration (dq_b - dq_a) / (t_b - t_a), the acceleration the samples vouch
-  // for (the cubic interpolant's own peaks are in torque_fraction_max).
+  double joint_acceleration_fraction_max = 0.0;
+  std::string joint_acceleration_fraction_joint;
+  double joint_effort_fraction_max = 0.0;
+  std::string joint_effort_fraction_joint;
   double wheel_speed_fraction_max = 0.0, wheel_torque_fraction_max = 0.0;
   std::string wheel_speed_fraction_wheel, wheel_torque_fraction_wheel;
   // Minimum clearance over the samples (simulated base pose), m; +infinity without pairs.
