@@ -16,6 +16,7 @@
 #include "model/errors.hpp"
 #include "model/urdf_loader.hpp"
 #include "trajectory/time_parametrization.hpp"
+#include "trajectory/export.hpp"
 
 namespace rnsplan {
 namespace {
@@ -482,6 +483,7 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
   // reactionless to rounding.
   const double dt = mission.output.dt;
   const std::size_t N = static_cast<std::size_t>(std::ceil(clock / dt - 1e-9));
+  checkTrajectorySize(mission.source, clock, N + 1, static_cast<std::size_t>(n), dt);  // before the samples take memory
   RnsScratch scratch(model);
   Workspace& ws = scratch.ws;
   std::size_t piece = 0;

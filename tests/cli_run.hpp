@@ -1,7 +1,11 @@
 // Test helpers shared by the tests that run the rnsplan executable (RNSPLAN_CLI): one run with
-// its exit code, output and peak memory, and a fresh temporary folder per test.
+// its exit code, output and peak memory, a run in the background (to signal it), and a fresh
+// temporary folder per test.
 #pragma once
 
+#include <sys/types.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -16,6 +20,25 @@ struct CliRun {
 
 // Runs `RNSPLAN_CLI args` through /bin/sh (args are shell words; redirections allowed).
 CliRun runCli(const std::string& args);
+
+// `RNSPLAN_CLI args` started like runCli, without waiting for it; `before` is a shell command
+// run first in the same shell (e.g. "ulimit -f 8").
+class BackgroundCli {
+ public:
+  explicit BackgroundCli(const std::string& args, const std::string& before = "");
+  ~BackgroundCli();  // waits for the child if wait() was not called
+  BackgroundCli(const BackgroundCli&) = delete;
+  BackgroundCli& operator=(const BackgroundCli&) = delete;
+  pid_t pid() const { return pid_; }
+  // What the child has written to stderr so far.
+  std::string errSoFar() const;
+  CliRun wait();
+
+ private:
+  pid_t pid_ = -1;
+  std::FILE* out_ = nullptr;
+  std::FILE* err_ = nullptr;
+};
 
 // The first line of `text`, without its newline.
 std::string firstLine(const std::string& text);

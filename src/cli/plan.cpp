@@ -1,22 +1,22 @@
-// `rnsplan plan MISSION.json [-o DIR] [--seed N] [--time-limit S] [--quiet]`.
+// `rnsplan plan MISSION.json [-o DIR] [--seed N] [--time-limit S] [--quiet]`. The output folder
+// is prepared (created, checked writable, checked against the inputs) before planning and
+// committed as a whole after it (trajectory/output_folder.hpp); a termination signal stops the
+// search, and the report of what was planned is still written (exit 130).
 #include <cmath>
-#include <csignal>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <unistd.h>
 
 #include "cli/commands.hpp"
-#include "model/errors.hpp"
+#include "cli/signals.hpp"
 #include "mission/mission.hpp"
 #include "planners/mission_planner.hpp"
 #include "trajectory/export.hpp"
+#include "trajectory/output_folder.hpp"
 
 namespace rnsplan::cli {
 namespace {
-
-constexpr int kExitInterrupted = 130;
 
 struct PlanCliOptions {
   std::string mission;
@@ -26,8 +26,16 @@ struct PlanCliOptions {
   bool quiet = false;
 };
 
-std::atomic<bool> g_interrupt{false};
-void onSigint(int) { g_interrupt.store(true); }
+// The files the run reads, which no output may replace.
+std::vector<std::string> inputFiles(const std::string& mission_file, const Mission& mission, const MissionScene& scene) {
+  std::vector<std::string> files{mission_file, mission.robot.urdf_path};
+  for (const Mission::Obstacle& o : mission.environment)
+    if (!o.mesh_path.empty()) files.push_back(o.mesh_path);
+  for (const Body& body : scene.model->bodies())
+    for (const CollisionShape& shape : body.shapes)
+      if (!shape.mesh_path.empty()) files.push_back(shape.mesh_path);
+  return files;
+}
 
 void printSummary(const MissionPlan& plan, const std::string& dir) {
   std::printf("%-24s %-7s %10s %10s %12s %12s %12s\n", "task", "solved", "plan [s]", "dur [s]", "att.err [rad]",
@@ -44,19 +52,21 @@ void printSummary(const MissionPlan& plan, const std::string& dir) {
 }
 
 int runPlan(const PlanCliOptions& opt) {
+  pollInterrupts();
   Mission mission = parseMissionFile(opt.mission);
   if (opt.seed) mission.planner.seed = *opt.seed;
   if (opt.time_limit) mission.planner.time_limit_s = *opt.time_limit;
+  throwIfInterrupted();
   const MissionScene scene = loadMissionScene(mission);
   checkGoalsReachable(mission, scene);
+  throwIfInterrupted();
 
   const std::string dir = opt.out_dir.empty() ? "out/" + mission.name : opt.out_dir;
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir, "", "cannot create the output folder: " + ec.message());
+  OutputFolder out(dir, {"trajectory.csv", "trajectory.json", "wheels.csv", "report.json"},
+                   inputFiles(opt.mission, mission, scene));
 
   PlanOptions options;
-  options.interrupt = &g_interrupt;
+  options.interrupt = &interruptFlag();
   const bool tty = ::isatty(STDERR_FILENO);
   if (!opt.quiet)
     options.progress = [tty](const std::string& task, const SearchProgress& p) {
@@ -64,24 +74,20 @@ int runPlan(const PlanCliOptions& opt) {
                    tty ? "\r" : "", task.c_str(), p.elapsed_s, static_cast<unsigned long long>(p.propagations),
                    p.best_goal_distance, tty ? "   " : "\n");
     };
-  std::signal(SIGINT, onSigint);
   const MissionPlan plan = planMission(mission, scene, options);
-  std::signal(SIGINT, SIG_DFL);
   if (!opt.quiet && tty) std::fprintf(stderr, "\r%80s\r", "");
 
-  const std::filesystem::path d(dir);
-  const char* products[] = {"trajectory.csv", "trajectory.json", "wheels.csv"};
+  // An unsolved plan writes no trajectory, and commit removes an earlier run's: none may pass
+  // for this one's.
   if (plan.solved) {
-    writeFileAtomically((d / "trajectory.csv").string(), trajectoryCsv(plan.trajectory));
-    writeFileAtomically((d / "trajectory.json").string(), trajectoryJson(plan.trajectory).dump(1) + "\n");
-    if (plan.wheels) writeFileAtomically((d / "wheels.csv").string(), wheelsCsv(*plan.wheels));
-  } else {
-    // No trajectory from an earlier run may pass for this one's.
-    for (const char* p : products) std::filesystem::remove(d / p, ec);
+    out.write("trajectory.csv", trajectoryCsv(plan.trajectory));
+    out.write("trajectory.json", trajectoryJson(plan.trajectory).dump(1) + "\n");
+    if (plan.wheels) out.write("wheels.csv", wheelsCsv(*plan.wheels));
   }
-  writeFileAtomically((d / "report.json").string(), reportJson(mission, plan).dump(2) + "\n");
+  out.write("report.json", reportJson(mission, plan).dump(2) + "\n");
+  out.commit();
   if (!opt.quiet) printSummary(plan, dir);
-  if (plan.interrupted) return kExitInterrupted;
+  if (plan.interrupted || interruptFlag().load()) return kExitInterrupted;
   return plan.solved ? kExitOk : kExitFailed;
 }
 
@@ -95,8 +101,12 @@ void setupPlan(CLI::App& app, int& exit_code) {
       "motions in the Reaction Null-Space (the base attitude stays put; the base still translates,\n"
       "since the system's centre of mass is fixed). Writes trajectory.csv, trajectory.json,\n"
       "wheels.csv (robots with wheels) and report.json into DIR, and prints a summary.\n"
+      "The files are written under temporary names and renamed together when all are complete;\n"
+      "runs into one folder leave the files of one run.\n"
       "Exit: 0 all tasks solved; 1 not solved (report.json says why); 2 invalid input;\n"
-      "3 internal error; 130 interrupted (Ctrl-C: the report is still written).");
+      "3 internal error; 4 DIR or a file in it cannot be written (checked before planning: the\n"
+      "message names the path); 130 interrupted (SIGINT, SIGTERM, SIGHUP: the report is still\n"
+      "written once the mission is loaded).");
   sub->add_option("mission", opt->mission, "mission file (JSON, format 1)")->required();
   sub->add_option("-o,--output", opt->out_dir, "output folder (default out/<mission name>/)");
   sub->add_option("--seed", opt->seed, "random seed, overrides planner.seed (same seed, same output)");

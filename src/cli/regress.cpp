@@ -9,7 +9,9 @@
 //
 // Exit codes: regress 0 all pass, 1 any mission fails or is invalid; bench 0 every run finished
 // (solved or not), 1 a mission is invalid or a run crashed; both 2 when a PATH does not exist, is
-// a file but not a mission, or is a folder without missions, and 130 when interrupted (Ctrl-C).
+// a file but not a mission, or is a folder without missions, 4 when a report file cannot be
+// written, and 130 when interrupted (SIGINT, SIGTERM, SIGHUP: forwarded to the running children,
+// which write their reports; their missions are listed as interrupted).
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -37,10 +39,11 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/signals.hpp"
 #include "mission/mission.hpp"
 #include "model/errors.hpp"
 #include "model/input_file.hpp"
-#include "trajectory/export.hpp"
+#include "trajectory/output_folder.hpp"
 
 extern char** environ;
 
@@ -50,7 +53,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr int kExitInterrupted = 130;
 // Progress lines go to stderr when it is a terminal or when there are more runs than this.
 constexpr std::size_t kQuietRunCount = 3;
 
@@ -62,9 +64,6 @@ struct RegressCliOptions {
   std::string bench_json;
   std::string out_dir;
 };
-
-std::atomic<bool> g_interrupt{false};
-extern "C" void onRegressSigint(int) { g_interrupt.store(true); }
 
 // ---- finding the missions ------------------------------------------------------------------
 
@@ -87,35 +86,60 @@ bool isMissionFile(const fs::path& path) {
     checkJsonText(text, path.string());
   } catch (const InputError&) {
     return true;  // parseMissionFile says why
+  } catch (const EnvironmentError&) {
+    return true;
   }
   const json doc = json::parse(text, nullptr, /*allow_exceptions=*/false);
   return doc.is_discarded() || (doc.is_object() && doc.contains("rnsplan"));
 }
 
+// The candidates below `root`: every *.json that is not a folder (a FIFO, a device or a dangling
+// link is a candidate, which then fails to parse with the reason), and every folder that cannot
+// be read, with that reason in `unreadable`. Folders are walked with an explicit stack; links to
+// folders are not followed (no cycles).
+void findCandidates(const fs::path& root, std::vector<fs::path>& files,
+                    std::vector<std::pair<fs::path, std::string>>& unreadable) {
+  std::vector<fs::path> folders{root};
+  while (!folders.empty()) {
+    const fs::path folder = folders.back();
+    folders.pop_back();
+    std::error_code ec;
+    fs::directory_iterator it(folder, ec), end;
+    for (; !ec && it != end; it.increment(ec)) {
+      std::error_code type_ec;
+      if (it->is_directory(type_ec) && !it->is_symlink(type_ec))
+        folders.push_back(it->path());
+      else if (it->path().extension() == ".json" && isMissionFile(it->path()))
+        files.push_back(it->path());
+    }
+    if (ec) unreadable.emplace_back(folder, ec.message());
+  }
+}
+
 std::vector<MissionFile> findMissions(const std::vector<std::string>& paths) {
   std::vector<MissionFile> found;
   std::set<fs::path> seen;  // canonical paths: a file named twice runs once
-  const auto add = [&](const fs::path& file, const fs::path& key) {
+  const auto add = [&](const fs::path& file, const fs::path& key, const std::string& invalid) {
     if (seen.insert(fs::weakly_canonical(file)).second)
-      found.push_back(MissionFile{file, key.generic_string(), file.stem().string(), std::nullopt, ""});
+      found.push_back(MissionFile{file, key.generic_string(), file.stem().string(), std::nullopt, invalid});
   };
   for (const std::string& arg : paths) {
     const fs::path root(arg);
     std::error_code ec;
     if (fs::is_directory(root, ec)) {
       std::vector<fs::path> files;
-      for (fs::recursive_directory_iterator it(root, fs::directory_options::skip_permission_denied, ec), end;
-           it != end && !ec; it.increment(ec))
-        if (it->is_regular_file(ec) && it->path().extension() == ".json" && isMissionFile(it->path()))
-          files.push_back(it->path());
-      if (ec) throw InputError(arg, "", "cannot read the folder: " + ec.message());
-      if (files.empty())
+      std::vector<std::pair<fs::path, std::string>> unreadable;
+      findCandidates(root, files, unreadable);
+      if (files.empty() && unreadable.empty())
         throw InputError(arg, "", "no mission files in this folder (*.json with \"rnsplan\": 1 at the top level)");
-      for (const fs::path& f : files) add(f, f.lexically_relative(root).replace_extension());
-    } else if (fs::is_regular_file(root, ec)) {
+      for (const fs::path& f : files) add(f, f.lexically_relative(root).replace_extension(), "");
+      // A folder that cannot be read may hold missions: listed as invalid, not skipped.
+      for (const auto& [folder, why] : unreadable)
+        add(folder, folder.lexically_relative(root), folder.string() + ": cannot read the folder: " + why);
+    } else if (fs::exists(fs::symlink_status(root, ec))) {
       if (!isMissionFile(root))
         throw InputError(arg, "", "not a mission file (a JSON object with \"rnsplan\": 1 at the top level)");
-      add(root, root.stem());
+      add(root, root.stem(), "");
     } else {
       throw InputError(arg, "", "no such file or folder");
     }
@@ -129,10 +153,14 @@ std::vector<MissionFile> findMissions(const std::vector<std::string>& paths) {
     for (int n = 2; !keys.insert(m.key).second; ++n) m.key = base + "-" + std::to_string(n);
   }
   for (MissionFile& m : found) {
+    throwIfInterrupted();
+    if (!m.invalid.empty()) continue;
     try {
       m.mission = parseMissionFile(m.path.string());
       m.name = m.mission->name;
     } catch (const InputError& e) {
+      m.invalid = e.what();
+    } catch (const EnvironmentError& e) {  // an unreadable file
       m.invalid = e.what();
     }
   }
@@ -180,7 +208,8 @@ RunResult resultOf(int status, const std::string& err, const fs::path& dir) {
   RunResult r;
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
-    r.status = sig == SIGINT ? RunResult::Status::Interrupted : RunResult::Status::Crashed;
+    const bool stopped = sig == SIGINT || sig == SIGTERM || sig == SIGHUP;
+    r.status = stopped ? RunResult::Status::Interrupted : RunResult::Status::Crashed;
     r.message = "crashed (signal " + std::to_string(sig) + ", " + strsignal(sig) + ")";
     return r;
   }
@@ -195,6 +224,9 @@ RunResult resultOf(int status, const std::string& err, const fs::path& dir) {
     r.message = lastLine(err);
   } else if (code == kExitInterrupted) {
     r.status = RunResult::Status::Interrupted;
+  } else if (code == kExitEnvironment) {
+    r.status = RunResult::Status::Crashed;
+    r.message = "cannot write its outputs: " + lastLine(err);
   } else {
     r.status = RunResult::Status::Crashed;
     const std::string last = lastLine(err);
@@ -204,8 +236,8 @@ RunResult resultOf(int status, const std::string& err, const fs::path& dir) {
 }
 
 // Runs `rnsplan plan MISSION -o DIR --quiet [--seed S]` for every run, at most `parallel` at
-// once, until all are done or Ctrl-C (runs not started stay NotRun). on_done is called in the
-// order the runs finish.
+// once, until all are done or a termination signal, which is forwarded to the running children
+// (runs not started stay NotRun). on_done is called in the order the runs finish.
 std::vector<RunResult> runAll(const std::vector<MissionFile>& missions, const std::vector<Run>& runs, unsigned parallel,
                               const std::function<void(std::size_t, const RunResult&)>& on_done) {
   struct Child {
@@ -215,8 +247,9 @@ std::vector<RunResult> runAll(const std::vector<MissionFile>& missions, const st
   std::vector<RunResult> results(runs.size());
   std::map<pid_t, Child> children;
   std::size_t next = 0;
+  reserveSignalForwarding(parallel);
   while (true) {
-    while (!g_interrupt.load() && children.size() < parallel && next < runs.size()) {
+    while (!interruptFlag().load() && children.size() < parallel && next < runs.size()) {
       const Run& run = runs[next];
       std::error_code ec;
       fs::create_directories(run.dir, ec);
@@ -247,6 +280,7 @@ std::vector<RunResult> runAll(const std::vector<MissionFile>& missions, const st
         throw std::runtime_error(std::string("cannot start rnsplan plan: ") + std::strerror(rc));
       }
       children.emplace(pid, Child{next++, err});
+      forwardSignalsTo(pid);
     }
     if (children.empty()) break;
     int status = 0;
@@ -257,6 +291,7 @@ std::vector<RunResult> runAll(const std::vector<MissionFile>& missions, const st
     }
     const auto it = children.find(pid);
     if (it == children.end()) continue;
+    stopForwardingTo(pid);
     const Child child = it->second;
     children.erase(it);
     const std::string err = readAll(child.err);
@@ -357,7 +392,7 @@ std::string join(const std::vector<std::string>& parts, const char* sep) {
 // ---- the regression verdict and its reports ------------------------------------------------
 
 struct Verdict {
-  enum class Kind { Pass, Fail, Invalid, Crashed, NotRun };
+  enum class Kind { Pass, Fail, Invalid, Crashed, Interrupted, NotRun };
   Kind kind = Kind::NotRun;
   std::string message;  // Fail: the unmet expectations; Invalid, Crashed: what went wrong
   std::optional<Metrics> metrics;
@@ -372,9 +407,12 @@ Verdict verdictOf(const MissionFile& m, const RunResult& r) {
   }
   switch (r.status) {
     case RunResult::Status::NotRun:
-    case RunResult::Status::Interrupted:
       v.kind = Verdict::Kind::NotRun;
-      v.message = "interrupted";
+      v.message = "not run (interrupted)";
+      break;
+    case RunResult::Status::Interrupted:
+      v.kind = Verdict::Kind::Interrupted;
+      v.message = "interrupted while planning";
       break;
     case RunResult::Status::Invalid:
       v.kind = Verdict::Kind::Invalid;
@@ -401,9 +439,10 @@ std::string resultText(const Verdict& v) {
     case Verdict::Kind::Fail: return "FAIL " + v.message;
     case Verdict::Kind::Invalid: return "FAIL invalid: " + v.message;
     case Verdict::Kind::Crashed: return "FAIL " + v.message;
+    case Verdict::Kind::Interrupted:
     case Verdict::Kind::NotRun: break;
   }
-  return "not run (interrupted)";
+  return v.message;
 }
 
 int nameWidth(const std::vector<MissionFile>& missions) {
@@ -486,6 +525,7 @@ std::string junitXml(const std::vector<MissionFile>& missions, const std::vector
         ++errors;
         cases << ">\n    <error message=\"" << message << "\" type=\"crashed\">" << message << "</error>\n";
         break;
+      case Verdict::Kind::Interrupted:
       case Verdict::Kind::NotRun:
         ++skipped;
         cases << ">\n    <skipped message=\"" << message << "\"/>\n";
@@ -619,14 +659,6 @@ json benchJson(const std::vector<MissionFile>& missions, const std::vector<Bench
 
 // ---- the command ---------------------------------------------------------------------------
 
-// An output file named on the command line: its folder must exist before hours of planning.
-void checkOutputFolderExists(const std::string& file) {
-  const fs::path dir = fs::path(file).parent_path();
-  std::error_code ec;
-  if (!dir.empty() && !fs::is_directory(dir, ec))
-    throw InputError(file, "", "the folder " + dir.string() + " does not exist");
-}
-
 std::string progressLine(const MissionFile& m, const Run& run, const RunResult& r, bool bench) {
   std::string line = m.name + (bench ? " seed " + std::to_string(*run.seed) : "") + ": ";
   if (r.status != RunResult::Status::Done) {
@@ -641,8 +673,11 @@ std::string progressLine(const MissionFile& m, const Run& run, const RunResult& 
 }
 
 int runRegress(const RegressCliOptions& opt) {
-  if (!opt.junit.empty()) checkOutputFolderExists(opt.junit);
-  if (!opt.bench_json.empty()) checkOutputFolderExists(opt.bench_json);
+  pollInterrupts();
+  // The report files are checked before hours of planning.
+  const std::unique_ptr<OutputFile> junit = opt.junit.empty() ? nullptr : std::make_unique<OutputFile>(opt.junit);
+  const std::unique_ptr<OutputFile> bench_json =
+      opt.bench_json.empty() ? nullptr : std::make_unique<OutputFile>(opt.bench_json);
   const std::vector<MissionFile> missions = findMissions(opt.paths);
   const bool bench = opt.bench > 0;
 
@@ -653,8 +688,12 @@ int runRegress(const RegressCliOptions& opt) {
     fs::create_directories("out/regress", ec);
     std::string pattern = "out/regress/run-XXXXXX";
     if (ec || !::mkdtemp(pattern.data()))
-      throw InputError("out/regress", "", "cannot create a temporary output folder here (give one with -o DIR)");
+      throw EnvironmentError("out/regress", "cannot create a temporary output folder: " +
+                                                (ec ? ec.message() : std::string(std::strerror(errno))) +
+                                                " (give one with -o DIR)");
     out_dir = pattern;
+  } else {
+    OutputFolder(out_dir.string(), {}, {});  // the children's folders go there: writable?
   }
 
   std::vector<Run> runs;
@@ -673,9 +712,7 @@ int runRegress(const RegressCliOptions& opt) {
     std::fprintf(stderr, "[%zu/%zu] %s\n", ++finished, runs.size(),
                  progressLine(missions[runs[r].mission], runs[r], result, bench).c_str());
   };
-  std::signal(SIGINT, onRegressSigint);
   const std::vector<RunResult> results = runAll(missions, runs, opt.jobs, on_done);
-  std::signal(SIGINT, SIG_DFL);
 
   int exit_code = kExitOk;
   if (bench) {
@@ -686,27 +723,28 @@ int runRegress(const RegressCliOptions& opt) {
     }
     std::printf("benchmark: %u runs per mission, seeds 1..%u, at most %u at once\n", opt.bench, opt.bench, opt.jobs);
     printBenchTable(missions, summaries);
-    if (!opt.bench_json.empty())
-      writeFileAtomically(opt.bench_json, benchJson(missions, summaries, opt.bench).dump(2) + "\n");
+    if (bench_json) bench_json->commit(benchJson(missions, summaries, opt.bench).dump(2) + "\n");
   } else {
     std::vector<Verdict> verdicts(missions.size());
     std::vector<const RunResult*> by_mission(missions.size(), nullptr);
     for (std::size_t r = 0; r < runs.size(); ++r) by_mission[runs[r].mission] = &results[r];
-    std::size_t passed = 0, not_run = 0;
+    std::size_t passed = 0, interrupted = 0, not_run = 0;
     for (std::size_t i = 0; i < missions.size(); ++i) {
       verdicts[i] = verdictOf(missions[i], by_mission[i] ? *by_mission[i] : RunResult{});
       passed += verdicts[i].kind == Verdict::Kind::Pass;
+      interrupted += verdicts[i].kind == Verdict::Kind::Interrupted;
       not_run += verdicts[i].kind == Verdict::Kind::NotRun;
       if (verdicts[i].kind != Verdict::Kind::Pass) exit_code = kExitFailed;
     }
     printRegressTable(missions, verdicts);
     std::printf("%zu mission%s: %zu passed, %zu failed", missions.size(), missions.size() == 1 ? "" : "s", passed,
-                missions.size() - passed - not_run);
+                missions.size() - passed - interrupted - not_run);
+    if (interrupted) std::printf(", %zu interrupted", interrupted);
     if (not_run) std::printf(", %zu not run (interrupted)", not_run);
     std::printf("\n");
-    if (!opt.junit.empty()) writeFileAtomically(opt.junit, junitXml(missions, verdicts));
+    if (junit) junit->commit(junitXml(missions, verdicts));
   }
-  if (g_interrupt.load()) exit_code = kExitInterrupted;
+  if (interruptFlag().load()) exit_code = kExitInterrupted;
 
   std::error_code ec;
   if (temporary_out && exit_code == kExitOk)
@@ -730,7 +768,9 @@ void setupRegress(CLI::App& app, int& exit_code) {
       "With --bench K: plans each mission K times with seeds 1..K and prints success rate,\n"
       "median and 90th-percentile planning time, median attitude error and path duration.\n"
       "Exit: 0 all pass (bench: every run finished); 1 a mission fails, is invalid, or crashed;\n"
-      "2 a PATH does not exist, is not a mission, or holds none; 130 interrupted.");
+      "2 a PATH does not exist, is not a mission, or holds none; 4 a report file or -o DIR cannot\n"
+      "be written (checked before planning); 130 interrupted (the signal is passed on to the\n"
+      "running plans, which are listed as interrupted).");
   sub->add_option("paths", opt->paths, "mission files and folders")->required();
   sub->add_option("-j,--jobs", opt->jobs, "plan up to N missions at once (default 1)")->check(CLI::PositiveNumber);
   auto* junit = sub->add_option("--junit", opt->junit, "also write the results as JUnit XML to FILE");

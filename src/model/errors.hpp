@@ -1,5 +1,7 @@
 // Error types shared by every layer. InputError is bad user input (exit code 2 at the CLI):
-// its message is one line "file: place: what is wrong (what would be right)".
+// its message is one line "file: place: what is wrong (what would be right)". EnvironmentError
+// is the machine refusing what valid input needs (exit code 4): a full disk, a permission, a
+// read-only or non-writable folder, a closed or full stdout; its message names the path.
 #pragma once
 
 #include <stdexcept>
@@ -21,6 +23,13 @@ class InputError : public std::runtime_error {
     if (!place.empty()) m += (m.empty() ? "" : ": ") + place;
     return m + (m.empty() ? "" : ": ") + what;
   }
+};
+
+class EnvironmentError : public std::runtime_error {
+ public:
+  // path: the file or folder as the user named it (or "stdout"); what: the failure, e.g.
+  // "cannot write: No space left on device".
+  EnvironmentError(const std::string& path, const std::string& what) : std::runtime_error(path + ": " + what) {}
 };
 
 }  // namespace rnsplan

@@ -42,10 +42,11 @@ std::string readInputFile(const std::string& path, const std::string& what) {
   if (fd.get() < 0) {
     const int error = errno;
     if (error == ENOENT || error == ENOTDIR) fail(path, "cannot read the " + what + ": no such file (check the path)");
-    fail(path, "cannot read the " + what + ": " + std::strerror(error));
+    if (error == ELOOP) fail(path, "cannot read the " + what + ": a loop of symbolic links (check the path)");
+    throw EnvironmentError(path, "cannot read the " + what + ": " + std::strerror(error));
   }
   struct stat st {};
-  if (::fstat(fd.get(), &st) != 0) fail(path, "cannot read the " + what + ": " + std::strerror(errno));
+  if (::fstat(fd.get(), &st) != 0) throw EnvironmentError(path, "cannot read the " + what + ": " + std::strerror(errno));
   if (S_ISDIR(st.st_mode)) fail(path, "is a folder; expected a " + what);
   if (!S_ISREG(st.st_mode))
     fail(path, "not a regular file (a device, FIFO or socket); expected a " + what);
@@ -60,7 +61,7 @@ std::string readInputFile(const std::string& path, const std::string& what) {
   for (;;) {
     const ::ssize_t n = ::read(fd.get(), buffer, sizeof buffer);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) fail(path, "cannot read the " + what + ": " + std::strerror(errno));
+    if (n < 0) throw EnvironmentError(path, "cannot read the " + what + ": " + std::strerror(errno));
     if (n == 0) break;
     text.append(buffer, static_cast<std::size_t>(n));
     if (text.size() > kMaxInputFileBytes)

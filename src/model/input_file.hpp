@@ -14,8 +14,9 @@ namespace rnsplan {
 constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{64} << 20;
 
 // The contents of `path`. `what` names the file in messages ("mission file", "URDF file").
-// Throws InputError "path: ..." when it does not exist, is a folder, is not a regular file, is
-// larger than kMaxInputFileBytes or cannot be read.
+// Throws InputError "path: ..." when it does not exist, is a folder, is not a regular file or is
+// larger than kMaxInputFileBytes; EnvironmentError when the system refuses to read it
+// (permission denied, an I/O error).
 std::string readInputFile(const std::string& path, const std::string& what);
 
 }  // namespace rnsplan

@@ -86,5 +86,12 @@ inline constexpr NumberRange kOutputDt{
 inline constexpr NumberRange kPadding{
     1e-4, 1.0, "m", "0 or at least 0.1 mm: collision checks are spaced by the padding; more than 1 m hides the robot"};
 
+// Numbers plan writes into trajectory.csv (and again into trajectory.json): samples x columns.
+// About 18 bytes each in the CSV and 2.5 times that in the JSON, whose document tree takes ~60
+// bytes per number in memory before it is written: 2e7 numbers are ~0.4 GB of CSV, ~1 GB of
+// JSON and ~1.2 GB of memory. The duration is known once the plan is timed: the bound is
+// checked then, before the samples are computed (checkTrajectorySize, trajectory/export.hpp).
+inline constexpr double kMaxOutputNumbers = 2e7;
+
 }  // namespace limits
 }  // namespace rnsplan

@@ -1,11 +1,10 @@
-// CSV/JSON formatting of trajectories and atomic file writing.
+// CSV/JSON formatting of trajectories and the bound on their size.
 #include "trajectory/export.hpp"
 
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <stdexcept>
-#include <unistd.h>
+
+#include "model/errors.hpp"
+#include "model/limits.hpp"
 
 namespace rnsplan {
 namespace {
@@ -71,23 +70,19 @@ std::string wheelsCsv(const WheelSchedule& w) {
   return out;
 }
 
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::filesystem::path target(path);
-  const std::filesystem::path tmp =
-      target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string() + " (is the folder writable?)");
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("writing " + tmp.string() + " failed (disk full?)");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot rename " + tmp.string() + " to " + target.string());
-  }
+void checkTrajectorySize(const std::string& mission_file, double duration_s, std::size_t samples,
+                         std::size_t joints, double dt) {
+  const double columns = 1.0 + 2.0 * static_cast<double>(joints) + 7.0;  // t, q, dq, base pose
+  const double numbers = columns * static_cast<double>(samples);
+  if (numbers <= limits::kMaxOutputNumbers) return;
+  throw InputError(mission_file, "/output/dt",
+                   "the plan lasts " + shortNumber(duration_s) + " s: " + shortNumber(static_cast<double>(samples)) +
+                       " samples of " + shortNumber(columns) + " columns at output.dt = " + shortNumber(dt) +
+                       " s are " + shortNumber(numbers) + " numbers, more than the " +
+                       shortNumber(limits::kMaxOutputNumbers) +
+                       " rnsplan writes (~0.4 GB of CSV); set output.dt to at least " +
+                       shortNumber(duration_s * columns / limits::kMaxOutputNumbers) +
+                       " s or split the mission into shorter ones");
 }
 
 }  // namespace rnsplan

@@ -1,10 +1,10 @@
-// Writing plan outputs: trajectory.csv, trajectory.json, wheels.csv and JSON reports. Every
-// file is written under a temporary name in the same folder and renamed when complete, so a
-// reader never sees half a file. Numbers are printed with a fixed format (%.12g), so the same
-// plan gives byte-identical files.
+// The text of the plan outputs: trajectory.csv, trajectory.json and wheels.csv (written by
+// OutputFolder, trajectory/output_folder.hpp). Numbers are printed with a fixed format (%.12g),
+// so the same plan gives byte-identical files.
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <cstddef>
 #include <string>
 
 #include "trajectory/trajectory.hpp"
@@ -15,8 +15,10 @@ std::string trajectoryCsv(const Trajectory& trajectory);
 nlohmann::json trajectoryJson(const Trajectory& trajectory);
 std::string wheelsCsv(const WheelSchedule& wheels);
 
-// Writes text to path atomically (temporary file + rename). Throws std::runtime_error naming
-// the path when the folder is not writable.
-void writeFileAtomically(const std::string& path, const std::string& text);
+// Refuses a trajectory whose files would exceed limits::kMaxOutputNumbers (samples x CSV
+// columns), before its samples are computed: InputError naming mission_file, /output/dt (the
+// knob), the numbers and the sample period that would fit.
+void checkTrajectorySize(const std::string& mission_file, double duration_s, std::size_t samples,
+                         std::size_t joints, double dt);
 
 }  // namespace rnsplan
