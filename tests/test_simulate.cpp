@@ -521,7 +521,9 @@ TEST(TaskSpanReader, ReadsTasksAndRejectsMalformedOnes) {
       {R"({"tasks": [{"name": "a", "start": 2, "end": 1}]})", ": /tasks/0/end: the task ends before it starts"},
       {R"({"tasks": [{"name": "a", "start": 0, "end": 2}, {"name": "b", "start": 1, "end": 3}]})",
        ": /tasks/1/start: the task starts before the previous one ends"},
-      {R"({"tasks": [)", ": not valid JSON"},
+      {R"({"tasks": [)", ": line 1, column "},
+      {R"({"tasks": [], "tasks": []})", ": /tasks: duplicate key \"tasks\""},
+      {R"({"tasks": [{"name": "a", "start": 1e400, "end": 1}]})", ": /tasks/0/start: expected a finite number"},
   };
   for (const auto& [text, expected] : bad) {
     const std::string path = dir.file("bad.json", text);

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "model/errors.hpp"
 #include "model/input_file.hpp"
@@ -141,6 +142,21 @@ std::string suggestion(const std::string& given, const std::vector<std::string>&
   return best && !tie ? "did you mean " + quote(*best) + "? " : "";
 }
 
+// Names that must be unique in a list: the index of a name's first use, by hashing, so that a
+// list of 100 000 obstacles or tasks costs no more than reading it.
+class FirstUse {
+ public:
+  // The index of the earlier entry named `name`; none when this is its first use, at `index`.
+  std::optional<std::size_t> earlier(const std::string& name, std::size_t index) {
+    const auto [it, inserted] = first_.emplace(name, index);
+    if (inserted) return std::nullopt;
+    return it->second;
+  }
+
+ private:
+  std::unordered_map<std::string, std::size_t> first_;
+};
+
 // --- typed readers: each checks one JSON value and names its pointer on failure --------------
 
 class Reader {
@@ -268,10 +284,10 @@ class Reader {
     if (!j.is_array()) fail(pointer, "expected an array of " + item + "s, got " + describe(j));
     if (non_empty && j.empty()) fail(pointer, "must list at least one " + item);
     std::vector<std::string> out;
+    FirstUse first;
     for (std::size_t i = 0; i < j.size(); ++i) {
       std::string s = string(j[i], child(pointer, i), item);
-      if (std::find(out.begin(), out.end(), s) != out.end())
-        fail(child(pointer, i), quote(s) + " is listed twice");
+      if (first.earlier(s, i)) fail(child(pointer, i), quote(s) + " is listed twice");
       out.push_back(std::move(s));
     }
     return out;
@@ -655,13 +671,13 @@ Mission parseMissionJson(const json& doc, const std::string& source_path) {
 
   if (const json* v = Reader::find(doc, "environment")) {
     if (!v->is_array()) r.fail("/environment", "expected an array of obstacles, got " + describe(*v));
+    FirstUse first;
     for (std::size_t i = 0; i < v->size(); ++i) {
       m.environment.push_back(parseObstacle(r, (*v)[i], child("/environment", i)));
-      for (std::size_t k = 0; k < i; ++k)
-        if (m.environment[k].name == m.environment[i].name)
-          r.fail(child(child("/environment", i), "name"),
-                 "obstacle name " + quote(m.environment[i].name) + " is already used by /environment/" +
-                     std::to_string(k) + "; names must be unique");
+      if (const auto k = first.earlier(m.environment[i].name, i))
+        r.fail(child(child("/environment", i), "name"),
+               "obstacle name " + quote(m.environment[i].name) + " is already used by /environment/" +
+                   std::to_string(*k) + "; names must be unique");
     }
   }
 
@@ -669,13 +685,12 @@ Mission parseMissionJson(const json& doc, const std::string& source_path) {
   if (!tasks.is_array() || tasks.empty())
     r.fail("/tasks", "expected a non-empty array of tasks, got " + describe(tasks) +
                          (tasks.is_array() ? " with none" : ""));
+  FirstUse first_task;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     m.tasks.push_back(parseTask(r, tasks[i], child("/tasks", i)));
-    for (std::size_t k = 0; k < i; ++k)
-      if (m.tasks[k].name == m.tasks[i].name)
-        r.fail(child(child("/tasks", i), "name"), "task name " + quote(m.tasks[i].name) +
-                                                      " is already used by /tasks/" + std::to_string(k) +
-                                                      "; names must be unique");
+    if (const auto k = first_task.earlier(m.tasks[i].name, i))
+      r.fail(child(child("/tasks", i), "name"), "task name " + quote(m.tasks[i].name) + " is already used by /tasks/" +
+                                                    std::to_string(*k) + "; names must be unique");
   }
 
   if (const json* v = Reader::find(doc, "reaction")) m.reaction = parseReaction(r, *v, "/reaction");
@@ -693,8 +708,7 @@ Mission parseMissionJson(const json& doc, const std::string& source_path) {
   return m;
 }
 
-Mission parseMissionFile(const std::string& path) {
-  const std::string text = readInputFile(path, "mission file");
+json parseJsonText(const std::string& text, const std::string& path) {
   checkJsonText(text, path);
   json doc;
   PointerTracker tracker(path);
@@ -708,7 +722,11 @@ Mission parseMissionFile(const std::string& path) {
     throw InputError(path, tracker.pointer(),
                      "expected a finite number, got one too large for a double (" + parseReason(e) + ")");
   }
-  return parseMissionJson(doc, path);
+  return doc;
+}
+
+Mission parseMissionFile(const std::string& path) {
+  return parseMissionJson(parseJsonText(readInputFile(path, "mission file"), path), path);
 }
 
 void validateMissionAgainstRobot(const Mission& m, const RobotModel& model) {

@@ -153,7 +153,12 @@ inline constexpr int kMaxJsonDepth = 64;
 // bytes, strings skipped; run it before nlohmann parses the text.
 void checkJsonText(const std::string& text, const std::string& path);
 
-// Reads and parses a mission file (readInputFile, checkJsonText). A JSON syntax error is reported as "line L, column C".
+// Parses the JSON text of an input file read from `path` (missions, trajectory.json): checked
+// by checkJsonText, a repeated key refused (nlohmann keeps the last), a syntax error placed as
+// "line L, column C" and a number beyond a double by its JSON pointer.
+nlohmann::json parseJsonText(const std::string& text, const std::string& path);
+
+// Reads and parses a mission file (readInputFile, parseJsonText). A JSON syntax error is reported as "line L, column C".
 Mission parseMissionFile(const std::string& path);
 
 // Checks the format of a parsed document and builds the mission. source_path is the mission

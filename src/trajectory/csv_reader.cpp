@@ -189,13 +189,7 @@ TrajectoryFile readTrajectoryCsv(const std::string& path, const std::vector<std:
 
 std::vector<TaskSpan> readTaskSpans(const std::string& path) {
   const std::string text = readInputFile(path, "task-span file (trajectory.json)");
-  checkJsonText(text, path);
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {  // a syntax error, or a number beyond a double
-    throw InputError(path, "", std::string("not valid JSON: ") + e.what());
-  }
+  const nlohmann::json doc = parseJsonText(text, path);
   if (!doc.is_object() || !doc.contains("tasks") || !doc["tasks"].is_array())
     throw InputError(path, "/tasks", "expected a list of {\"name\", \"start\", \"end\"}");
   std::vector<TaskSpan> spans;

@@ -6,6 +6,7 @@
 // degenerate STL meshes, inputs that are not regular files, and lenient parsing.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstring>
@@ -242,6 +243,17 @@ TEST_F(Hostile, LimitsAtTheirBoundsAreAccepted) {
             0.0);
 }
 
+TEST_F(Hostile, TrajectoryTooLargeToWriteIsRefusedBeforeItsSamples) {
+  // A thousandth of the joint speeds at 1 kHz: 5.5e6 samples (1.2 GB before the bound).
+  const std::string path = mission(json::array({{{"op", "replace"}, {"path", "/limits/joint_velocity_scale"}, {"value", 1e-3}},
+                                                {{"op", "replace"}, {"path", "/output/dt"}, {"value", 1e-3}}}));
+  expectRefusedPlan(path, "error: " + path + ": /output/dt: the plan lasts ");
+  const CliRun r = runCli("plan " + path + " -o " + (dir_.path() / "out").string() + " --quiet");
+  EXPECT_NE(r.err.find("numbers, more than the 2e+07 rnsplan writes (~0.4 GB of CSV); set output.dt to at least "),
+            std::string::npos)
+      << r.err;
+}
+
 // ---- 1. simulate: options and CSV values -------------------------------------------------------
 
 TEST_F(Hostile, SimulateOptionsOutsideTheirRangeAreInvalid) {
@@ -367,6 +379,29 @@ TEST_F(Hostile, ByteOrderMarkIsAcceptedInCsvsAsInMissions) {
 TEST_F(Hostile, JointGivenTwiceToInspectIsRefused) {
   expectRefused("inspect " + kSource + "/robots/planar3/planar3.urdf --q arm_j1=0.1,arm_j1=0.2",
                 "error: --q: \"arm_j1=0.2\": joint \"arm_j1\" is given twice");
+}
+
+TEST_F(Hostile, RegressListsMissionsItCannotReadInsteadOfSkippingThem) {
+  const fs::path suite = dir_.path() / "suite";
+  fs::create_directories(suite / "locked");
+  fs::copy_file(mission(), suite / "ok.json");
+  const std::string fifo = (suite / "fifo.json").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+  fs::create_symlink(dir_.path() / "none.json", suite / "dangling.json");
+  fs::copy_file(mission(), suite / "locked" / "hidden.json");
+  fs::permissions(suite / "locked", fs::perms::none);
+  const CliRun r = runCli("regress " + suite.string() + " -o " + (dir_.path() / "regress").string());
+  fs::permissions(suite / "locked", fs::perms::owner_all);
+  EXPECT_EQ(r.exit_code, 1) << r.output();
+  EXPECT_NE(r.out.find("FAIL invalid: " + fifo + ": not a regular file (a device, FIFO or socket)"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("FAIL invalid: " + (suite / "dangling.json").string() + ": cannot read the mission file: no such file"),
+            std::string::npos)
+      << r.out;
+  // Root reads every folder; anyone else is told about the one it cannot read.
+  const std::string locked = "FAIL invalid: " + (suite / "locked").string() + ": cannot read the folder: Permission denied";
+  EXPECT_EQ(r.out.find(locked) != std::string::npos, ::geteuid() != 0) << r.out;
+  EXPECT_NE(r.out.find("PASS"), std::string::npos) << r.out;
 }
 
 TEST_F(Hostile, LongValuesAreShortenedInMessages) {
