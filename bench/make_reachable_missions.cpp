@@ -36,7 +36,7 @@
 #include "model/errors.hpp"
 #include "model/urdf_loader.hpp"
 #include "planners/mission_planner.hpp"
-#include "trajectory/export.hpp"
+#include "trajectory/output_folder.hpp"
 
 namespace rnsplan::bench {
 namespace {
@@ -177,7 +177,7 @@ fs::path writeRandomRobot(const Options& opt) {
     CollisionWorkspace cws(world);
     if (inCollision(world, cws, Eigen::Isometry3d::Identity(), Eigen::VectorXd::Zero(model.numJoints()))) continue;
     fs::create_directories(file.parent_path());
-    writeFileAtomically(file.string(), urdf);
+    OutputFile(file.string()).commit(urdf);
     return file;
   }
   throw std::runtime_error("no collision-free zero configuration in " + std::to_string(kMaxRobotDraws) +
@@ -522,7 +522,7 @@ std::string makeMission(const Setup& s, const Options& opt, Kind kind, int index
   doc["name"] = name;
   doc["expect"] = {{"solved", true}, {"attitude_error_rad_max", attitude_tol}};
   const fs::path file = fs::path(opt.out) / (name + ".json");
-  writeFileAtomically(file.string(), doc.dump(2) + "\n");
+  OutputFile(file.string()).commit(doc.dump(2) + "\n");
   // The written file must load as the CLI loads it (format, names, limits, start state).
   loadMissionScene(parseMissionFile(file.string()));
   return stats.str();
@@ -578,6 +578,9 @@ int main(int argc, char** argv) {
   } catch (const rnsplan::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  } catch (const rnsplan::EnvironmentError& e) {  // an output file that cannot be written
+    std::cerr << "error: " << e.what() << "\n";
+    return 4;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";
     return 3;

@@ -265,7 +265,9 @@ std::vector<RunResult> runAll(const std::vector<MissionFile>& missions, const st
       argv.push_back(nullptr);
 
       std::FILE* err = std::tmpfile();
-      if (!err) throw std::runtime_error(std::string("cannot create a temporary file: ") + std::strerror(errno));
+      if (!err)  // tmpfile() creates it in /tmp
+        throw EnvironmentError("/tmp", std::string("cannot create a temporary file for a plan's messages: ") +
+                                           std::strerror(errno));
       ::fcntl(::fileno(err), F_SETFD, FD_CLOEXEC);  // only this child's stderr, not its siblings'
       posix_spawn_file_actions_t actions;
       posix_spawn_file_actions_init(&actions);
@@ -277,7 +279,7 @@ std::vector<RunResult> runAll(const std::vector<MissionFile>& missions, const st
       posix_spawn_file_actions_destroy(&actions);
       if (rc != 0) {
         std::fclose(err);
-        throw std::runtime_error(std::string("cannot start rnsplan plan: ") + std::strerror(rc));
+        throw EnvironmentError("/proc/self/exe", std::string("cannot start rnsplan plan: ") + std::strerror(rc));
       }
       children.emplace(pid, Child{next++, err});
       forwardSignalsTo(pid);

@@ -29,7 +29,10 @@ std::string randomSuffix() {
   unsigned char bytes[16];
   for (std::size_t got = 0; got < sizeof bytes;) {
     const ::ssize_t n = ::getrandom(bytes + got, sizeof bytes - got, 0);
-    if (n < 0 && errno != EINTR) throw EnvironmentError("getrandom", errnoText(errno));
+    if (n < 0 && errno != EINTR) {
+      const int error = errno;
+      throw EnvironmentError("getrandom", errnoText(error));
+    }
     if (n > 0) got += static_cast<std::size_t>(n);
   }
   std::string s;
@@ -73,11 +76,19 @@ OutputFolder::OutputFolder(const std::string& dir, std::vector<std::string> prod
     if (error == ENOTDIR) throw InputError(dir_, "", "is a file, not a folder; the outputs go into a folder");
     throw EnvironmentError(dir_, "cannot open the output folder: " + errnoText(error));
   }
-  // A product name that is one of the inputs, or a folder, in dir: refused before any work.
-  std::vector<struct stat> input_files;
+  try {
+    checkProducts(inputs);
+  } catch (...) {
+    ::close(fd_);
+    throw;
+  }
+}
+
+void OutputFolder::checkProducts(const std::vector<std::string>& inputs) const {
+  std::vector<std::pair<struct stat, std::string>> input_files;
   for (const std::string& input : inputs) {
     struct stat st {};
-    if (::stat(input.c_str(), &st) == 0) input_files.push_back(st);
+    if (::stat(input.c_str(), &st) == 0) input_files.emplace_back(st, input);
   }
   for (const std::string& name : products_) {
     struct stat st {};
@@ -86,9 +97,9 @@ OutputFolder::OutputFolder(const std::string& dir, std::vector<std::string> prod
     if (S_ISDIR(st.st_mode))
       throw InputError(path, "", "is a folder, but rnsplan writes a file of that name: remove it or choose "
                                      "another output folder");
-    for (std::size_t i = 0; i < input_files.size(); ++i)
-      if (sameFile(st, input_files[i]))
-        throw InputError(path, "", "is an input of this run (" + inputs[i] + "); writing the output " + name +
+    for (const auto& [input_st, input] : input_files)
+      if (sameFile(st, input_st))
+        throw InputError(path, "", "is an input of this run (" + input + "); writing the output " + name +
                                        " would replace it: choose another output folder");
   }
   // Creating a file is the only reliable test (root ignores permissions; /proc refuses anyway).
@@ -96,7 +107,6 @@ OutputFolder::OutputFolder(const std::string& dir, std::vector<std::string> prod
   const int fd = createTemporary(fd_, "probe", probe);
   if (fd < 0) {
     const int error = errno;
-    ::close(fd_);
     throw EnvironmentError(dir_, "cannot create files in the output folder: " + errnoText(error));
   }
   ::close(fd);
@@ -114,7 +124,10 @@ void OutputFolder::write(const std::string& name, const std::string& text) {
   const std::string path = (fs::path(dir_) / name).string();
   std::string temporary;
   const int fd = createTemporary(fd_, name, temporary);
-  if (fd < 0) throw EnvironmentError(path, "cannot create a temporary file beside it: " + errnoText(errno));
+  if (fd < 0) {
+    const int error = errno;
+    throw EnvironmentError(path, "cannot create a temporary file beside it: " + errnoText(error));
+  }
   written_.emplace_back(name, temporary);  // removed by the destructor unless committed
   int error = 0;
   for (std::size_t done = 0; done < text.size() && error == 0;) {
@@ -128,17 +141,23 @@ void OutputFolder::write(const std::string& name, const std::string& text) {
 }
 
 void OutputFolder::commit() {
-  while (::flock(fd_, LOCK_EX) != 0)
-    if (errno != EINTR) throw EnvironmentError(dir_, "cannot lock the output folder: " + errnoText(errno));
+  while (::flock(fd_, LOCK_EX) != 0) {
+    const int error = errno;
+    if (error != EINTR) throw EnvironmentError(dir_, "cannot lock the output folder: " + errnoText(error));
+  }
   for (const std::string& name : products_) {
     const auto it = std::find_if(written_.begin(), written_.end(), [&](const auto& w) { return w.first == name; });
     const std::string path = (fs::path(dir_) / name).string();
     if (it == written_.end()) {
-      if (::unlinkat(fd_, name.c_str(), 0) != 0 && errno != ENOENT)
-        throw EnvironmentError(path, "cannot remove the previous run's file: " + errnoText(errno));
+      if (::unlinkat(fd_, name.c_str(), 0) != 0 && errno != ENOENT) {
+        const int error = errno;
+        throw EnvironmentError(path, "cannot remove the previous run's file: " + errnoText(error));
+      }
     } else {
-      if (::renameat(fd_, it->second.c_str(), fd_, name.c_str()) != 0)
-        throw EnvironmentError(path, "cannot rename " + it->second + " to it: " + errnoText(errno));
+      if (::renameat(fd_, it->second.c_str(), fd_, name.c_str()) != 0) {
+        const int error = errno;
+        throw EnvironmentError(path, "cannot rename " + it->second + " to it: " + errnoText(error));
+      }
       written_.erase(it);
     }
   }

@@ -40,6 +40,9 @@ class OutputFolder {
   void commit();
 
  private:
+  // No product is one of the inputs or a folder, and a file can be created: or throws.
+  void checkProducts(const std::vector<std::string>& inputs) const;
+
   std::string dir_;
   int fd_ = -1;  // the folder, opened once; every file is created relative to it
   std::vector<std::string> products_;
