@@ -11,9 +11,9 @@
 #include <iomanip>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <sstream>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "model/errors.hpp"
 #include "model/input_file.hpp"
@@ -519,30 +519,38 @@ Mission::Expect parseExpect(const Reader& r, const json& j, const std::string& p
   return e;
 }
 
-// Follows the JSON pointer of the value being parsed, through nlohmann's parser callback: to
-// report a repeated key (nlohmann would silently keep the last value) and to place a number that
-// overflows a double (nlohmann throws out_of_range without a position).
+// Builds the document as nlohmann's own DOM parser does and follows the JSON pointer of the value
+// being parsed: to report a repeated key (nlohmann would silently keep the last value) and to
+// place a number that overflows a double (nlohmann throws out_of_range without a position). A
+// SAX handler, not nlohmann's parser callback: the callback parser scans the whole enclosing
+// array after every object it ends, which makes 100 000 obstacles cost 5e9 steps.
 class PointerTracker {
  public:
-  explicit PointerTracker(std::string file) : file_(std::move(file)) {}
+  using Dom = nlohmann::detail::json_sax_dom_parser<json>;
 
-  bool event(json::parse_event_t event, const json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start: enter(false); break;
-      case json::parse_event_t::array_start: enter(true); break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end: levels_.pop_back(); break;
-      case json::parse_event_t::key: {
-        Level& top = levels_.back();
-        const std::string& key = parsed.get_ref<const std::string&>();
-        top.token = escapeToken(key);
-        if (!top.keys.insert(key).second)
-          throw InputError(file_, pointer(), "duplicate key " + quote(key) + " (each key may appear once)");
-        break;
-      }
-      case json::parse_event_t::value: element(); break;
-    }
-    return true;
+  PointerTracker(std::string file, json& doc) : file_(std::move(file)), dom_(doc) {}
+
+  bool null() { return element(), dom_.null(); }
+  bool boolean(bool v) { return element(), dom_.boolean(v); }
+  bool number_integer(json::number_integer_t v) { return element(), dom_.number_integer(v); }
+  bool number_unsigned(json::number_unsigned_t v) { return element(), dom_.number_unsigned(v); }
+  bool number_float(json::number_float_t v, const json::string_t& text) { return element(), dom_.number_float(v, text); }
+  bool string(json::string_t& v) { return element(), dom_.string(v); }
+  bool binary(json::binary_t& v) { return element(), dom_.binary(v); }
+  bool start_object(std::size_t n) { return enter(false), dom_.start_object(n); }
+  bool end_object() { return levels_.pop_back(), dom_.end_object(); }
+  bool start_array(std::size_t n) { return enter(true), dom_.start_array(n); }
+  bool end_array() { return levels_.pop_back(), dom_.end_array(); }
+  bool key(json::string_t& key) {
+    Level& top = levels_.back();
+    top.token = escapeToken(key);
+    if (!top.keys.insert(key).second)
+      throw InputError(file_, pointer(), "duplicate key " + quote(key) + " (each key may appear once)");
+    return dom_.key(key);
+  }
+  template <class Exception>
+  bool parse_error(std::size_t position, const std::string& token, const Exception& e) {
+    return dom_.parse_error(position, token, e);  // throws e
   }
 
   // The value being read: outer levels name their open child; the innermost names the key just
@@ -561,7 +569,7 @@ class PointerTracker {
     bool array = false;
     std::size_t next = 0;  // arrays: index of the next element
     std::string token;     // the current child: key or index
-    std::set<std::string> keys;
+    std::unordered_set<std::string> keys;
   };
 
   void element() {
@@ -573,6 +581,7 @@ class PointerTracker {
   }
 
   std::string file_;
+  Dom dom_;
   std::vector<Level> levels_;
 };
 
@@ -711,11 +720,9 @@ Mission parseMissionJson(const json& doc, const std::string& source_path) {
 json parseJsonText(const std::string& text, const std::string& path) {
   checkJsonText(text, path);
   json doc;
-  PointerTracker tracker(path);
+  PointerTracker tracker(path, doc);
   try {
-    doc = json::parse(text, [&tracker](int, json::parse_event_t event, json& parsed) {
-      return tracker.event(event, parsed);
-    });
+    json::sax_parse(text, &tracker);
   } catch (const json::parse_error& e) {
     throw InputError(path, lineColumn(text, e.byte), "invalid JSON: " + parseReason(e));
   } catch (const json::out_of_range& e) {  // a number beyond the range of a double

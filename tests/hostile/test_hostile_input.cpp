@@ -292,6 +292,33 @@ TEST_F(Hostile, CsvValuesThatWouldReachFclAreRefused) {
   expectRefused("simulate " + mission() + " " + path, "error: " + path + ": line 3, column t: t = 1e-300 s");
 }
 
+// ---- 3. size: 100 000 obstacles and tasks (their names are checked by hashing) ----------------------
+
+TEST_F(Hostile, HundredThousandNamesAreCheckedAndTheDuplicateNamesItsFirstUse) {
+  constexpr int kCount = 100000;
+  json obstacles = json::array(), tasks = json::array();
+  for (int i = 0; i < kCount; ++i) {
+    obstacles.push_back({{"name", "o" + std::to_string(i)}, {"sphere", 0.01}, {"pose", {{"xyz", {100.0 + i, 0, 0}}}}});
+    tasks.push_back({{"name", "t" + std::to_string(i)}, {"goal", {{"joints", {{"arm_j1", 0.01 * (i % 2)}}}}},
+                     {"tolerance", {{"joint_rad", 0.01}}}});
+  }
+  const std::string unique = mission(json::array({{{"op", "replace"}, {"path", "/environment"}, {"value", obstacles}},
+                                                  {{"op", "replace"}, {"path", "/tasks"}, {"value", tasks}}}));
+  const Mission m = parseMissionFile(unique);
+  EXPECT_EQ(m.environment.size(), static_cast<std::size_t>(kCount));
+  EXPECT_EQ(m.tasks.size(), static_cast<std::size_t>(kCount));
+  obstacles.back()["name"] = "o0";
+  tasks.back()["name"] = "t1";
+  const std::string twice_obstacle =
+      mission(json::array({{{"op", "replace"}, {"path", "/environment"}, {"value", obstacles}}}), "obstacle.json");
+  EXPECT_EQ(inputError([&] { parseMissionFile(twice_obstacle); }),
+            twice_obstacle + ": /environment/99999/name: obstacle name \"o0\" is already used by /environment/0; names "
+                             "must be unique");
+  const std::string twice_task = mission(json::array({{{"op", "replace"}, {"path", "/tasks"}, {"value", tasks}}}), "task.json");
+  EXPECT_EQ(inputError([&] { parseMissionFile(twice_task); }),
+            twice_task + ": /tasks/99999/name: task name \"t1\" is already used by /tasks/1; names must be unique");
+}
+
 // ---- 2. crashes: nesting, STL meshes -----------------------------------------------------------
 
 TEST_F(Hostile, DeeplyNestedMissionIsRefusedBeforeParsing) {
