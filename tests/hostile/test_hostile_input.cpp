@@ -1,9 +1,11 @@
-// Hostile and extreme input (issue 17, items 1, 2 and 8): every input is generated here, in a
+// Hostile and extreme input (issue 17, items 1-3 and 8): every input is generated here, in a
 // temporary folder, and refused with exit 2 and one message whose first line names the file and
 // the place, with no output file left; the library functions behind each refusal are tested
 // directly too. Classes: URDF values urdfdom drops, URDF and mission numbers beyond the limits
 // (src/model/limits.hpp), simulate's options and CSV values, deep JSON nesting, long URDF chains,
-// degenerate STL meshes, inputs that are not regular files, and lenient parsing.
+// degenerate STL meshes, inputs that are not regular files, 100 000 names, a trajectory too
+// large to write, and lenient parsing (regress over what it cannot read included). The output
+// side (items 4-6) is in test_hostile_output.cpp.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
