@@ -19,6 +19,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "cli_run.hpp"
@@ -68,13 +69,19 @@ class HostileOutput : public ::testing::Test {
     return dir_.file(file, m.patch(patch).dump(2));
   }
 
-  // A planar3 mission whose goal lies inside an obstacle: its search runs until it is stopped.
+  // A planar3 mission whose goal point is free but closed in by four walls in the arm's plane:
+  // its search runs until it is stopped.
   std::string endlessMission() const {
-    return mission(json::array(
-        {{{"op", "add"}, {"path", "/environment/-"}, {"value", {{"name", "lid"}, {"sphere", 0.1}, {"pose", {{"xyz", {1.2, 0.47, 0.0}}}}}}},
-         {{"op", "add"}, {"path", "/planner/max_propagations"}, {"value", (std::uint64_t{1} << 53) - 1}},
-         {{"op", "replace"}, {"path", "/planner/time_limit_s"}, {"value", 1e6}}}),
-        "endless.json");
+    json patch = json::array({{{"op", "add"}, {"path", "/planner/max_propagations"}, {"value", (std::uint64_t{1} << 53) - 1}},
+                              {{"op", "replace"}, {"path", "/planner/time_limit_s"}, {"value", 1e6}}});
+    const double x = 1.2, y = 0.47;  // the goal of planar3-reach
+    const std::vector<std::tuple<const char*, double, double, double, double>> walls{
+        {"cage-x-", x - 0.1, y, 0.02, 0.22}, {"cage-x+", x + 0.1, y, 0.02, 0.22},
+        {"cage-y-", x, y - 0.1, 0.22, 0.02}, {"cage-y+", x, y + 0.1, 0.22, 0.02}};
+    for (const auto& [name, cx, cy, sx, sy] : walls)
+      patch.push_back({{"op", "add"}, {"path", "/environment/-"},
+                       {"value", {{"name", name}, {"box", {sx, sy, 0.5}}, {"pose", {{"xyz", {cx, cy, 0.0}}}}}}});
+    return mission(patch, "endless.json");
   }
 
   fs::path path(const std::string& name) const { return dir_.path() / name; }
