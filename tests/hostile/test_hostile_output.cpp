@@ -182,6 +182,13 @@ TEST_F(HostileOutput, AnUnwritableOutputFolderIsRefusedBeforePlanning) {
       << junit.err;
 }
 
+TEST_F(HostileOutput, TheExitCodesAreInTheHelp) {
+  const CliRun r = runCli("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* code : {"2 invalid\ninput", "3 internal error", "4 the\nenvironment refused", "130 interrupted"})
+    EXPECT_NE(r.out.find(code), std::string::npos) << code << " not in\n" << r.out;
+}
+
 TEST_F(HostileOutput, AFullStdoutIsAnEnvironmentError) {
   const CliRun r = runCli("inspect " + kSource + "/robots/planar3/planar3.urdf > /dev/full");
   EXPECT_EQ(r.exit_code, 4) << r.output();
