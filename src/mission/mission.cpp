@@ -11,8 +11,9 @@
 #include <iomanip>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "model/errors.hpp"
 #include "model/input_file.hpp"
@@ -141,6 +142,21 @@ std::string suggestion(const std::string& given, const std::vector<std::string>&
   return best && !tie ? "did you mean " + quote(*best) + "? " : "";
 }
 
+// Names that must be unique in a list: the index of a name's first use, by hashing, so that a
+// list of 100 000 obstacles or tasks costs no more than reading it.
+class FirstUse {
+ public:
+  // The index of the earlier entry named `name`; none when this is its first use, at `index`.
+  std::optional<std::size_t> earlier(const std::string& name, std::size_t index) {
+    const auto [it, inserted] = first_.emplace(name, index);
+    if (inserted) return std::nullopt;
+    return it->second;
+  }
+
+ private:
+  std::unordered_map<std::string, std::size_t> first_;
+};
+
 // --- typed readers: each checks one JSON value and names its pointer on failure --------------
 
 class Reader {
@@ -268,10 +284,10 @@ class Reader {
     if (!j.is_array()) fail(pointer, "expected an array of " + item + "s, got " + describe(j));
     if (non_empty && j.empty()) fail(pointer, "must list at least one " + item);
     std::vector<std::string> out;
+    FirstUse first;
     for (std::size_t i = 0; i < j.size(); ++i) {
       std::string s = string(j[i], child(pointer, i), item);
-      if (std::find(out.begin(), out.end(), s) != out.end())
-        fail(child(pointer, i), quote(s) + " is listed twice");
+      if (first.earlier(s, i)) fail(child(pointer, i), quote(s) + " is listed twice");
       out.push_back(std::move(s));
     }
     return out;
@@ -505,30 +521,38 @@ Mission::Expect parseExpect(const Reader& r, const json& j, const std::string& p
   return e;
 }
 
-// Follows the JSON pointer of the value being parsed, through nlohmann's parser callback: to
-// report a repeated key (nlohmann would silently keep the last value) and to place a number that
-// overflows a double (nlohmann throws out_of_range without a position).
+// Builds the document as nlohmann's own DOM parser does and follows the JSON pointer of the value
+// being parsed: to report a repeated key (nlohmann would silently keep the last value) and to
+// place a number that overflows a double (nlohmann throws out_of_range without a position). A
+// SAX handler, not nlohmann's parser callback: the callback parser scans the whole enclosing
+// array after every object it ends, which makes 100 000 obstacles cost 5e9 steps.
 class PointerTracker {
  public:
-  explicit PointerTracker(std::string file) : file_(std::move(file)) {}
+  using Dom = nlohmann::detail::json_sax_dom_parser<json>;
 
-  bool event(json::parse_event_t event, const json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start: enter(false); break;
-      case json::parse_event_t::array_start: enter(true); break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end: levels_.pop_back(); break;
-      case json::parse_event_t::key: {
-        Level& top = levels_.back();
-        const std::string& key = parsed.get_ref<const std::string&>();
-        top.token = escapeToken(key);
-        if (!top.keys.insert(key).second)
-          throw InputError(file_, pointer(), "duplicate key " + quote(key) + " (each key may appear once)");
-        break;
-      }
-      case json::parse_event_t::value: element(); break;
-    }
-    return true;
+  PointerTracker(std::string file, json& doc) : file_(std::move(file)), dom_(doc) {}
+
+  bool null() { return element(), dom_.null(); }
+  bool boolean(bool v) { return element(), dom_.boolean(v); }
+  bool number_integer(json::number_integer_t v) { return element(), dom_.number_integer(v); }
+  bool number_unsigned(json::number_unsigned_t v) { return element(), dom_.number_unsigned(v); }
+  bool number_float(json::number_float_t v, const json::string_t& text) { return element(), dom_.number_float(v, text); }
+  bool string(json::string_t& v) { return element(), dom_.string(v); }
+  bool binary(json::binary_t& v) { return element(), dom_.binary(v); }
+  bool start_object(std::size_t n) { return enter(false), dom_.start_object(n); }
+  bool end_object() { return levels_.pop_back(), dom_.end_object(); }
+  bool start_array(std::size_t n) { return enter(true), dom_.start_array(n); }
+  bool end_array() { return levels_.pop_back(), dom_.end_array(); }
+  bool key(json::string_t& key) {
+    Level& top = levels_.back();
+    top.token = escapeToken(key);
+    if (!top.keys.insert(key).second)
+      throw InputError(file_, pointer(), "duplicate key " + quote(key) + " (each key may appear once)");
+    return dom_.key(key);
+  }
+  template <class Exception>
+  bool parse_error(std::size_t position, const std::string& token, const Exception& e) {
+    return dom_.parse_error(position, token, e);  // throws e
   }
 
   // The value being read: outer levels name their open child; the innermost names the key just
@@ -547,7 +571,7 @@ class PointerTracker {
     bool array = false;
     std::size_t next = 0;  // arrays: index of the next element
     std::string token;     // the current child: key or index
-    std::set<std::string> keys;
+    std::unordered_set<std::string> keys;
   };
 
   void element() {
@@ -559,6 +583,7 @@ class PointerTracker {
   }
 
   std::string file_;
+  Dom dom_;
   std::vector<Level> levels_;
 };
 
@@ -657,13 +682,13 @@ Mission parseMissionJson(const json& doc, const std::string& source_path) {
 
   if (const json* v = Reader::find(doc, "environment")) {
     if (!v->is_array()) r.fail("/environment", "expected an array of obstacles, got " + describe(*v));
+    FirstUse first;
     for (std::size_t i = 0; i < v->size(); ++i) {
       m.environment.push_back(parseObstacle(r, (*v)[i], child("/environment", i)));
-      for (std::size_t k = 0; k < i; ++k)
-        if (m.environment[k].name == m.environment[i].name)
-          r.fail(child(child("/environment", i), "name"),
-                 "obstacle name " + quote(m.environment[i].name) + " is already used by /environment/" +
-                     std::to_string(k) + "; names must be unique");
+      if (const auto k = first.earlier(m.environment[i].name, i))
+        r.fail(child(child("/environment", i), "name"),
+               "obstacle name " + quote(m.environment[i].name) + " is already used by /environment/" +
+                   std::to_string(*k) + "; names must be unique");
     }
   }
 
@@ -671,13 +696,12 @@ Mission parseMissionJson(const json& doc, const std::string& source_path) {
   if (!tasks.is_array() || tasks.empty())
     r.fail("/tasks", "expected a non-empty array of tasks, got " + describe(tasks) +
                          (tasks.is_array() ? " with none" : ""));
+  FirstUse first_task;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     m.tasks.push_back(parseTask(r, tasks[i], child("/tasks", i)));
-    for (std::size_t k = 0; k < i; ++k)
-      if (m.tasks[k].name == m.tasks[i].name)
-        r.fail(child(child("/tasks", i), "name"), "task name " + quote(m.tasks[i].name) +
-                                                      " is already used by /tasks/" + std::to_string(k) +
-                                                      "; names must be unique");
+    if (const auto k = first_task.earlier(m.tasks[i].name, i))
+      r.fail(child(child("/tasks", i), "name"), "task name " + quote(m.tasks[i].name) + " is already used by /tasks/" +
+                                                    std::to_string(*k) + "; names must be unique");
   }
 
   if (const json* v = Reader::find(doc, "reaction")) m.reaction = parseReaction(r, *v, "/reaction");
@@ -695,22 +719,23 @@ Mission parseMissionJson(const json& doc, const std::string& source_path) {
   return m;
 }
 
-Mission parseMissionFile(const std::string& path) {
-  const std::string text = readInputFile(path, "mission file");
+json parseJsonText(const std::string& text, const std::string& path) {
   checkJsonText(text, path);
   json doc;
-  PointerTracker tracker(path);
+  PointerTracker tracker(path, doc);
   try {
-    doc = json::parse(text, [&tracker](int, json::parse_event_t event, json& parsed) {
-      return tracker.event(event, parsed);
-    });
+    json::sax_parse(text, &tracker);
   } catch (const json::parse_error& e) {
     throw InputError(path, lineColumn(text, e.byte), "invalid JSON: " + parseReason(e));
   } catch (const json::out_of_range& e) {  // a number beyond the range of a double
     throw InputError(path, tracker.pointer(),
                      "expected a finite number, got one too large for a double (" + parseReason(e) + ")");
   }
-  return parseMissionJson(doc, path);
+  return doc;
+}
+
+Mission parseMissionFile(const std::string& path) {
+  return parseMissionJson(parseJsonText(readInputFile(path, "mission file"), path), path);
 }
 
 void validateMissionAgainstRobot(const Mission& m, const RobotModel& model) {

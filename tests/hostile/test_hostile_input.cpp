@@ -1,11 +1,14 @@
-// Hostile and extreme input (issue 17, items 1, 2 and 8): every input is generated here, in a
+// Hostile and extreme input (issue 17, items 1-3 and 8): every input is generated here, in a
 // temporary folder, and refused with exit 2 and one message whose first line names the file and
 // the place, with no output file left; the library functions behind each refusal are tested
 // directly too. Classes: URDF values urdfdom drops, URDF and mission numbers beyond the limits
 // (src/model/limits.hpp), simulate's options and CSV values, deep JSON nesting, long URDF chains,
-// degenerate STL meshes, inputs that are not regular files, and lenient parsing.
+// degenerate STL meshes, inputs that are not regular files, 100 000 names, a trajectory too
+// large to write, and lenient parsing (regress over what it cannot read included). The output
+// side (items 4-6) is in test_hostile_output.cpp.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstring>
@@ -242,6 +245,17 @@ TEST_F(Hostile, LimitsAtTheirBoundsAreAccepted) {
             0.0);
 }
 
+TEST_F(Hostile, TrajectoryTooLargeToWriteIsRefusedBeforeItsSamples) {
+  // A thousandth of the joint speeds at 1 kHz: 5.5e6 samples (1.2 GB before the bound).
+  const std::string path = mission(json::array({{{"op", "replace"}, {"path", "/limits/joint_velocity_scale"}, {"value", 1e-3}},
+                                                {{"op", "replace"}, {"path", "/output/dt"}, {"value", 1e-3}}}));
+  expectRefusedPlan(path, "error: " + path + ": /output/dt: the plan lasts ");
+  const CliRun r = runCli("plan " + path + " -o " + (dir_.path() / "out").string() + " --quiet");
+  EXPECT_NE(r.err.find("numbers, more than the 2e+07 rnsplan writes (~0.4 GB of CSV); set output.dt to at least "),
+            std::string::npos)
+      << r.err;
+}
+
 // ---- 1. simulate: options and CSV values -------------------------------------------------------
 
 TEST_F(Hostile, SimulateOptionsOutsideTheirRangeAreInvalid) {
@@ -278,6 +292,33 @@ TEST_F(Hostile, CsvValuesThatWouldReachFclAreRefused) {
             "least 1e-06 s apart (the finest integrator step)");
   const std::string path = csv({{"0", "0", "0", "0"}, {"1e-300", "0", "0", "0"}});
   expectRefused("simulate " + mission() + " " + path, "error: " + path + ": line 3, column t: t = 1e-300 s");
+}
+
+// ---- 3. size: 100 000 obstacles and tasks (their names are checked by hashing) ----------------------
+
+TEST_F(Hostile, HundredThousandNamesAreCheckedAndTheDuplicateNamesItsFirstUse) {
+  constexpr int kCount = 100000;
+  json obstacles = json::array(), tasks = json::array();
+  for (int i = 0; i < kCount; ++i) {
+    obstacles.push_back({{"name", "o" + std::to_string(i)}, {"sphere", 0.01}, {"pose", {{"xyz", {100.0 + i, 0, 0}}}}});
+    tasks.push_back({{"name", "t" + std::to_string(i)}, {"goal", {{"joints", {{"arm_j1", 0.01 * (i % 2)}}}}},
+                     {"tolerance", {{"joint_rad", 0.01}}}});
+  }
+  const std::string unique = mission(json::array({{{"op", "replace"}, {"path", "/environment"}, {"value", obstacles}},
+                                                  {{"op", "replace"}, {"path", "/tasks"}, {"value", tasks}}}));
+  const Mission m = parseMissionFile(unique);
+  EXPECT_EQ(m.environment.size(), static_cast<std::size_t>(kCount));
+  EXPECT_EQ(m.tasks.size(), static_cast<std::size_t>(kCount));
+  obstacles.back()["name"] = "o0";
+  tasks.back()["name"] = "t1";
+  const std::string twice_obstacle =
+      mission(json::array({{{"op", "replace"}, {"path", "/environment"}, {"value", obstacles}}}), "obstacle.json");
+  EXPECT_EQ(inputError([&] { parseMissionFile(twice_obstacle); }),
+            twice_obstacle + ": /environment/99999/name: obstacle name \"o0\" is already used by /environment/0; names "
+                             "must be unique");
+  const std::string twice_task = mission(json::array({{{"op", "replace"}, {"path", "/tasks"}, {"value", tasks}}}), "task.json");
+  EXPECT_EQ(inputError([&] { parseMissionFile(twice_task); }),
+            twice_task + ": /tasks/99999/name: task name \"t1\" is already used by /tasks/1; names must be unique");
 }
 
 // ---- 2. crashes: nesting, STL meshes -----------------------------------------------------------
@@ -367,6 +408,29 @@ TEST_F(Hostile, ByteOrderMarkIsAcceptedInCsvsAsInMissions) {
 TEST_F(Hostile, JointGivenTwiceToInspectIsRefused) {
   expectRefused("inspect " + kSource + "/robots/planar3/planar3.urdf --q arm_j1=0.1,arm_j1=0.2",
                 "error: --q: \"arm_j1=0.2\": joint \"arm_j1\" is given twice");
+}
+
+TEST_F(Hostile, RegressListsMissionsItCannotReadInsteadOfSkippingThem) {
+  const fs::path suite = dir_.path() / "suite";
+  fs::create_directories(suite / "locked");
+  fs::copy_file(mission(), suite / "ok.json");
+  const std::string fifo = (suite / "fifo.json").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+  fs::create_symlink(dir_.path() / "none.json", suite / "dangling.json");
+  fs::copy_file(mission(), suite / "locked" / "hidden.json");
+  fs::permissions(suite / "locked", fs::perms::none);
+  const CliRun r = runCli("regress " + suite.string() + " -o " + (dir_.path() / "regress").string());
+  fs::permissions(suite / "locked", fs::perms::owner_all);
+  EXPECT_EQ(r.exit_code, 1) << r.output();
+  EXPECT_NE(r.out.find("FAIL invalid: " + fifo + ": not a regular file (a device, FIFO or socket)"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("FAIL invalid: " + (suite / "dangling.json").string() + ": cannot read the mission file: no such file"),
+            std::string::npos)
+      << r.out;
+  // Root reads every folder; anyone else is told about the one it cannot read.
+  const std::string locked = "FAIL invalid: " + (suite / "locked").string() + ": cannot read the folder: Permission denied";
+  EXPECT_EQ(r.out.find(locked) != std::string::npos, ::geteuid() != 0) << r.out;
+  EXPECT_NE(r.out.find("PASS"), std::string::npos) << r.out;
 }
 
 TEST_F(Hostile, LongValuesAreShortenedInMessages) {
