@@ -183,7 +183,7 @@ std::vector<PathPiece> steeredPieces(const RnsSystem& sys, RnsScratch& scratch, 
 
 MissionScene loadMissionScene(const Mission& mission) {
   MissionScene scene;
-  auto model = std::make_shared<RobotModel>(loadUrdfFile(mission.robot.urdf_path));
+  auto model = std::make_shared<RobotModel>(loadMissionRobot(mission));
   if (model->numJoints() == 0)
     throw InputError(mission.robot.urdf_path, "", "the robot has no moving joint (revolute, continuous or "
                                                   "prismatic): there is nothing to plan");
@@ -243,18 +243,29 @@ MissionScene loadMissionScene(const Mission& mission) {
     }
   }
 
+  // Every colliding pair at once, and the disabled_collisions entries that would accept the
+  // self pairs (links that touch at the start by design: neighbours across a massless joint
+  // frame, overlapping covers).
   CollisionWorkspace cws(*scene.world);
   CollisionRequest request;
+  request.max_pairs = std::numeric_limits<std::size_t>::max();
   CollisionResult hit;
   if (inCollision(*scene.world, cws, scene.X_IB_start, scene.q_start, request, hit)) {
     ClearanceResult near;
     clearance(*scene.world, cws, scene.X_IB_start, scene.q_start, ClearanceRequest{}, near);
-    const CollisionPair& p = hit.pairs.front();
-    std::ostringstream os;
-    os << "the start state is in collision: link \"" << p.link << "\" and " << (p.obstacle ? "obstacle" : "link")
-       << " \"" << p.other << "\" (closest distance " << near.distance << " m, padding "
-       << mission.robot.padding_m << " m); move the start joints or the obstacle. q: "
-       << configurationText(*model, scene.q_start);
+    std::ostringstream os, disable;
+    os << "the start state is in collision (closest distance " << near.distance << " m, padding "
+       << mission.robot.padding_m << " m): ";
+    for (std::size_t k = 0; k < hit.pairs.size(); ++k) {
+      const CollisionPair& p = hit.pairs[k];
+      os << (k ? ", " : "") << "link \"" << p.link << "\" and " << (p.obstacle ? "obstacle" : "link") << " \""
+         << p.other << "\"";
+      if (!p.obstacle) disable << (disable.tellp() > 0 ? ", " : "") << "[\"" << p.link << "\", \"" << p.other << "\"]";
+    }
+    os << "; move the start joints or the obstacles";
+    if (disable.tellp() > 0)
+      os << ", or, where links touch by design, add to /robot/disabled_collisions: " << disable.str();
+    os << ". q: " << configurationText(*model, scene.q_start);
     throw InputError(mission.source, "/start", os.str());
   }
   scene.model = std::move(model);
@@ -325,6 +336,12 @@ void checkGoalsReachable(const Mission& mission, const MissionScene& scene) {
          << "], but the chain reaches at most " << radius << " m; move the goal closer";
       throw InputError(mission.source, "/tasks/" + std::to_string(t) + "/goal/xyz", os.str());
     }
+    if (const std::optional<std::string> inside =
+            shapeAtFramePoint(*scene.world, scene.X_IB_start, scene.q_start, *model.findFrame(goal->link), goal->xyz))
+      throw InputError(mission.source, "/tasks/" + std::to_string(t) + "/goal/xyz",
+                       "goal of link \"" + goal->link + "\" lies inside " + *inside +
+                           ", and the link's origin lies inside its own collision shapes, so the link would "
+                           "overlap it there; move the goal out of it (by at least the padding)");
   }
 }
 
@@ -438,12 +455,20 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
       }
       plan.interrupted = plan.interrupted || interrupted;
       if (!found_path) {
-        // A failed search with idle wheels: say how to let them help.
+        // Which limit ended the search and the knob that raises it; with idle wheels, how to let
+        // them help; a nearer intermediate goal shortens what one search must find.
         const bool idle_wheels = mission.reaction.wheels == WheelMode::Off && !scene.wheels.empty();
-        report.reason = reason + (idle_wheels && !interrupted
-                                      ? "; the robot's reaction wheels are off: reaction.wheels \"assist\" "
-                                        "lets them help"
-                                      : "");
+        std::ostringstream help;
+        if (report.time_cap_hit)
+          help << "; the time limit ended the search: raise planner.time_limit_s (now "
+               << shortNumber(mission.planner.time_limit_s) << " s) or plan --time-limit";
+        else if (report.propagations >= budget)
+          help << "; the work budget ended the search: raise planner.max_propagations (now " << budget
+               << (mission.planner.max_propagations ? "" : ", the default") << ")";
+        if (!interrupted && (report.time_cap_hit || report.propagations >= budget))
+          help << (idle_wheels ? "; or let the reaction wheels help (reaction.wheels \"assist\")" : "")
+               << "; or add a task with a nearer intermediate goal before this one";
+        report.reason = reason + help.str();
       } else {
         for (PathPiece& piece : pieces) {
           TimedTaskPiece tp;

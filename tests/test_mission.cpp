@@ -644,6 +644,7 @@ TEST_F(MissionTest, ParserAndSchemaAgree) {
          set(d, "/expect/clearance_m_min", 0);
        }},
       {"largest seed", [](json& d) { set(d, "/planner/seed", 4294967295ull); }},
+      {"locked joints", [](json& d) { set(d, "/robot/locked_joints", {{"arm_j7", 0.5}}); }},
   };
   // Rejected by both.
   const std::vector<SchemaCase> bad_cases = {
@@ -661,6 +662,7 @@ TEST_F(MissionTest, ParserAndSchemaAgree) {
       {"goal with neither kind", [](json& d) { set(d, "/tasks/1/goal", json::object()); }},
       {"empty joint goal", [](json& d) { set(d, "/tasks/1/goal/joints", json::object()); }},
       {"string joint value", [](json& d) { set(d, "/start/joints/arm_j1", "0.5"); }},
+      {"string locked joint value", [](json& d) { set(d, "/robot/locked_joints", {{"arm_j7", "0.5"}}); }},
       {"rpy of 2", [](json& d) { set(d, "/tasks/0/goal/rpy", {0, 1}); }},
       {"negative tolerance", [](json& d) { set(d, "/tasks/0/tolerance/position_m", -0.1); }},
       {"zero tolerance", [](json& d) { set(d, "/tasks/1/tolerance/joint_rad", 0); }},

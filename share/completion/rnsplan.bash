@@ -10,13 +10,13 @@ _rnsplan() {
   fi
   case $prev in
     -o|--output|--junit|--bench-json) COMPREPLY=($(compgen -f -- "$cur")); return ;;
-    --seed|--time-limit|-j|--bench|--q|--step) return ;;
+    --seed|--time-limit|--dt|-j|--bench|--q|--step) return ;;
   esac
   local opts
   case $cmd in
-    plan) opts="-o --output --seed --time-limit -q --quiet --help" ;;
+    plan) opts="-o --output --seed --time-limit --dt -q --quiet --help" ;;
     check) opts="--help" ;;
-    inspect) opts="--q --json --strict --help" ;;
+    inspect) opts="--q --frames --json --strict --help" ;;
     simulate) opts="--json --step --help" ;;
     regress) opts="-j --junit --bench --bench-json -o --help" ;;
   esac

@@ -1,7 +1,7 @@
 // `rnsplan check MISSION.json`: validates mission, URDF and start state, prints a summary: joint
 // roles (driven, compensating, wheels; undeclared rotors), the RNS and its brackets (PHYSICS.md
 // sec. 3: reachability comes from the bracket rank, not from the RNS dimension), wheels,
-// obstacles, tasks, notes and warnings.
+// obstacles, tasks (with where each goal link is at the start), notes and warnings.
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
@@ -10,6 +10,7 @@
 #include <variant>
 
 #include "cli/commands.hpp"
+#include "cli/mission_warnings.hpp"
 #include "cli/robot_facts.hpp"
 #include "collision/collision_query.hpp"
 #include "dynamics/rns.hpp"
@@ -19,9 +20,6 @@
 
 namespace rnsplan::cli {
 namespace {
-
-// Coupling singular-value ratio below which the RNS is reported as nearly degenerate.
-constexpr double kNearSingularRatio = 1e-3;
 
 struct CheckOptions {
   std::string mission;
@@ -44,12 +42,13 @@ const char* wheelRole(WheelMode mode) {
 }
 
 int runCheck(const CheckOptions& opt) {
-  const Mission mission = parseMissionFile(opt.mission);
+  Mission mission = parseMissionFile(opt.mission);
   const MissionScene scene = loadMissionScene(mission);
   checkGoalsReachable(mission, scene);
   const RobotModel& model = *scene.model;
   std::vector<std::string> warnings = model.warnings();
-  std::vector<std::string> notes;
+  std::vector<std::string> notes = wrapContinuousJointGoals(mission, model);
+  for (const std::string& w : missionWarnings(mission, scene)) warnings.push_back(w);
 
   Workspace ws(model);
   angularCoupling(model, ws, scene.q_start);
@@ -63,6 +62,11 @@ int runCheck(const CheckOptions& opt) {
   std::printf("robot        %s: %d moving joints (%zu driven), mass %.2f kg\n", model.name().c_str(),
               model.numJoints(), static_cast<std::size_t>(sys.numDriven()), ws.mass);
   std::printf("driven       %s\n", jointList(model, sys.driven()).c_str());
+  if (!mission.robot.locked_joints.empty()) {
+    std::printf("locked      ");
+    for (const auto& [name, value] : mission.robot.locked_joints) std::printf(" %s=%g", name.c_str(), value);
+    std::printf(" (fixed: merged into their parent bodies)\n");
+  }
   std::printf("compensating %s\n", jointList(model, sys.compensating()).c_str());
   std::printf("RNS at start dimension %d (driven coupling singular values", rns_dim);
   for (Eigen::Index i = 0; i < sv.size(); ++i) std::printf(" %.4g", sv(i));
@@ -73,15 +77,10 @@ int runCheck(const CheckOptions& opt) {
   const bool brackets_span = brackets.span_rank == brackets.n;
   std::printf("RNS reach    %s (driven and compensating joints)\n",
               bracketSpanText(brackets.span_rank, brackets.n, brackets.sigma_b).c_str());
-  if (sv.size() == 3 && sv(2) < kNearSingularRatio * sv(0)) {
-    char ratio[32];
-    std::snprintf(ratio, sizeof ratio, "%.3g", sv(2) / sv(0));
-    warnings.push_back(sv(2) <= kCouplingRankTolerance * sv(0)
-                           ? "the driven joints' coupling has rank < 3 at the start (a planar arm, or a singular "
-                             "pose): their reaction leaves some base rotation axes untouched"
-                           : "the coupling is nearly rank-deficient at the start (sigma_min / sigma_max = " +
-                                 std::string(ratio) + ")");
-  }
+  // With wheels "only", the wheels take every reaction: the driven joints' own coupling is moot.
+  if (const auto w = couplingRankWarning(sv, "the driven joints'", "at the start");
+      w && mission.reaction.wheels != WheelMode::Only)
+    warnings.push_back(*w);
   std::printf("wheels       %s", scene.wheels.empty() ? "none\n" : "");
   for (int j : scene.wheels) {
     const Body& b = model.jointBody(j);
@@ -114,12 +113,16 @@ int runCheck(const CheckOptions& opt) {
     std::printf("start        clearance %.4f m (padding %.4f m), closest: %s - %s\n", near.distance,
                 mission.robot.padding_m, near.pair.link.c_str(), near.pair.other.c_str());
 
-  std::printf("tasks        %zu\n", mission.tasks.size());
-  for (std::size_t t = 0; t < mission.tasks.size(); ++t) {
+  std::printf("tasks        %zu (goal links at the start: inertial frame, base placed by the fixed CoM)\n",
+              mission.tasks.size());
+  const nlohmann::json goal_links = goalLinkPositions(mission, model, scene.q_start, scene.X_IB_start);
+  for (std::size_t t = 0, link_goal = 0; t < mission.tasks.size(); ++t) {
     const Mission::Task& task = mission.tasks[t];
     const TaskGoal goal(sys, task, scene.X_IB_start.linear(), scene.r_IG);
     const int dim = goal.effectiveDimension(scratch.ws, scene.q_start);
     std::printf("  %-22s %s, %d independent directions\n", task.name.c_str(), goal.describe().c_str(), dim);
+    if (std::holds_alternative<Mission::LinkGoal>(task.goal))
+      std::printf("  %-22s %s\n", "", goalLinkText(goal_links[link_goal++]).c_str());
     if (std::holds_alternative<Mission::LinkGoal>(task.goal) && dim < goal.dimension())
       warnings.push_back("task \"" + task.name + "\": at the start pose the joints move the goal link in only " +
                          std::to_string(dim) + " of the goal's " + std::to_string(goal.dimension()) +

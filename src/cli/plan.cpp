@@ -1,4 +1,6 @@
-// `rnsplan plan MISSION.json [-o DIR] [--seed N] [--time-limit S] [--quiet]`.
+// `rnsplan plan MISSION.json [-o DIR] [--seed N] [--time-limit S] [--dt S] [--quiet]`. When a
+// later task fails, the solved tasks before it are still written (trajectory, wheels) for the
+// user to look at; report.json says which tasks they are.
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -8,7 +10,9 @@
 #include <unistd.h>
 
 #include "cli/commands.hpp"
+#include "cli/mission_warnings.hpp"
 #include "model/errors.hpp"
+#include "model/limits.hpp"
 #include "mission/mission.hpp"
 #include "planners/mission_planner.hpp"
 #include "trajectory/export.hpp"
@@ -23,32 +27,59 @@ struct PlanCliOptions {
   std::string out_dir;
   std::optional<std::uint32_t> seed;
   std::optional<double> time_limit;
+  std::optional<double> dt;
   bool quiet = false;
 };
 
 std::atomic<bool> g_interrupt{false};
 void onSigint(int) { g_interrupt.store(true); }
 
-void printSummary(const MissionPlan& plan, const std::string& dir) {
+std::string clearanceText(double clearance) {
+  if (!std::isfinite(clearance)) return "n/a";  // no pair to check: no collision geometry
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4f", clearance);
+  return text;
+}
+
+// The leading solved tasks whose motion the trajectory holds when the mission is not solved:
+// those before the first unsolved task, provided that task has no motion of its own (its
+// search failed; a task refused for its samples' attitude error has motion, and then nothing
+// is written).
+std::size_t solvedPrefix(const MissionPlan& plan) {
+  if (plan.solved || plan.interrupted) return 0;
+  std::size_t k = 0;
+  while (k < plan.tasks.size() && plan.tasks[k].solved) ++k;
+  return k < plan.tasks.size() && plan.tasks[k].duration_s == 0.0 ? k : 0;
+}
+
+void printSummary(const MissionPlan& plan, const std::string& dir, std::size_t prefix) {
   std::printf("%-24s %-7s %10s %10s %12s %12s %12s\n", "task", "solved", "plan [s]", "dur [s]", "att.err [rad]",
               "baseline", "clear. [m]");
   for (const TaskReport& r : plan.tasks) {
-    std::printf("%-24s %-7s %10.3f %10.2f %12.3g %12.3g %12.4f\n", r.name.c_str(), r.solved ? "yes" : "NO",
+    std::printf("%-24s %-7s %10.3f %10.2f %12.3g %12.3g %12s\n", r.name.c_str(), r.solved ? "yes" : "NO",
                 r.planning_time_s, r.duration_s, r.attitude_error_rad, r.baseline_attitude_error_rad,
-                std::isfinite(r.clearance_m) ? r.clearance_m : 0.0);
+                clearanceText(r.clearance_m).c_str());
     if (!r.solved) std::printf("  reason: %s\n", r.reason.c_str());
   }
-  std::printf("%s: attitude error max %.3g rad, clearance min %.4f m, outputs in %s\n",
-              plan.solved ? "solved" : "NOT solved", plan.attitude_error_rad_max,
-              std::isfinite(plan.clearance_m_min) ? plan.clearance_m_min : 0.0, dir.c_str());
+  std::printf("%s: attitude error max %.3g rad, clearance min %s m, outputs in %s\n", plan.solved ? "solved" : "NOT solved",
+              plan.attitude_error_rad_max, clearanceText(plan.clearance_m_min).c_str(), dir.c_str());
+  if (prefix > 0)
+    std::printf("the trajectory holds the %zu solved task(s) before \"%s\", up to t = %.2f s\n", prefix,
+                plan.tasks[prefix].name.c_str(), plan.tasks[prefix - 1].end_s);
 }
 
 int runPlan(const PlanCliOptions& opt) {
   Mission mission = parseMissionFile(opt.mission);
   if (opt.seed) mission.planner.seed = *opt.seed;
   if (opt.time_limit) mission.planner.time_limit_s = *opt.time_limit;
+  if (opt.dt) mission.output.dt = *opt.dt;
   const MissionScene scene = loadMissionScene(mission);
   checkGoalsReachable(mission, scene);
+  const std::vector<std::string> notes = wrapContinuousJointGoals(mission, *scene.model);
+  if (!opt.quiet) {
+    for (const std::string& note : notes) std::fprintf(stderr, "note: %s\n", note.c_str());
+    for (const std::string& w : missionWarnings(mission, scene)) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  }
 
   const std::string dir = opt.out_dir.empty() ? "out/" + mission.name : opt.out_dir;
   std::error_code ec;
@@ -65,22 +96,35 @@ int runPlan(const PlanCliOptions& opt) {
                    p.best_goal_distance, tty ? "   " : "\n");
     };
   std::signal(SIGINT, onSigint);
-  const MissionPlan plan = planMission(mission, scene, options);
+  MissionPlan plan = planMission(mission, scene, options);
   std::signal(SIGINT, SIG_DFL);
   if (!opt.quiet && tty) std::fprintf(stderr, "\r%80s\r", "");
 
   const std::filesystem::path d(dir);
   const char* products[] = {"trajectory.csv", "trajectory.json", "wheels.csv"};
-  if (plan.solved) {
-    writeFileAtomically((d / "trajectory.csv").string(), trajectoryCsv(plan.trajectory));
-    writeFileAtomically((d / "trajectory.json").string(), trajectoryJson(plan.trajectory).dump(1) + "\n");
-    if (plan.wheels) writeFileAtomically((d / "wheels.csv").string(), wheelsCsv(*plan.wheels));
+  const std::size_t prefix = solvedPrefix(plan);
+  nlohmann::json report = reportJson(mission, plan);
+  if (plan.solved || prefix > 0) {
+    if (prefix > 0) {
+      // The trajectory ends at rest where the last solved task ended; its spans are those tasks'.
+      plan.trajectory.tasks.resize(prefix);
+      report["trajectory_tasks"] = nlohmann::json::array();
+      for (std::size_t k = 0; k < prefix; ++k) report["trajectory_tasks"].push_back(plan.tasks[k].name);
+    }
+    const std::string csv = trajectoryCsv(plan.trajectory);
+    const std::string json = trajectoryJson(plan.trajectory).dump(1) + "\n";
+    const std::string wheels = plan.wheels ? wheelsCsv(*plan.wheels) : "";
+    if (const auto w = largeOutputWarning(plan.trajectory, csv.size() + json.size() + wheels.size()); w && !opt.quiet)
+      std::fprintf(stderr, "warning: %s: %s\n", dir.c_str(), w->c_str());
+    writeFileAtomically((d / "trajectory.csv").string(), csv);
+    writeFileAtomically((d / "trajectory.json").string(), json);
+    if (plan.wheels) writeFileAtomically((d / "wheels.csv").string(), wheels);
   } else {
     // No trajectory from an earlier run may pass for this one's.
     for (const char* p : products) std::filesystem::remove(d / p, ec);
   }
-  writeFileAtomically((d / "report.json").string(), reportJson(mission, plan).dump(2) + "\n");
-  if (!opt.quiet) printSummary(plan, dir);
+  writeFileAtomically((d / "report.json").string(), report.dump(2) + "\n");
+  if (!opt.quiet) printSummary(plan, dir, prefix);
   if (plan.interrupted) return kExitInterrupted;
   return plan.solved ? kExitOk : kExitFailed;
 }
@@ -94,7 +138,9 @@ void setupPlan(CLI::App& app, int& exit_code) {
       "Plan every task of a mission in order, each starting where the previous one ended, with arm\n"
       "motions in the Reaction Null-Space (the base attitude stays put; the base still translates,\n"
       "since the system's centre of mass is fixed). Writes trajectory.csv, trajectory.json,\n"
-      "wheels.csv (robots with wheels) and report.json into DIR, and prints a summary.\n"
+      "wheels.csv (robots with wheels) and report.json into DIR, and prints a summary. When a\n"
+      "later task is not solved, the tasks solved before it are still written (report.json:\n"
+      "trajectory_tasks).\n"
       "Exit: 0 all tasks solved; 1 not solved (report.json says why); 2 invalid input;\n"
       "3 internal error; 130 interrupted (Ctrl-C: the report is still written).");
   sub->add_option("mission", opt->mission, "mission file (JSON, format 1)")->required();
@@ -102,6 +148,8 @@ void setupPlan(CLI::App& app, int& exit_code) {
   sub->add_option("--seed", opt->seed, "random seed, overrides planner.seed (same seed, same output)");
   sub->add_option("--time-limit", opt->time_limit, "safety cap per task in seconds, overrides planner.time_limit_s")
       ->check(finiteIn(1e-3, 1e6));
+  sub->add_option("--dt", opt->dt, "sample period of the written trajectory in seconds, overrides output.dt")
+      ->check(finiteIn(limits::kOutputDt.lo, limits::kOutputDt.hi));
   sub->add_flag("-q,--quiet", opt->quiet, "print nothing but errors");
   sub->callback([opt, &exit_code] { exit_code = runPlan(*opt); });
 }

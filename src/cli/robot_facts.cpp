@@ -2,12 +2,16 @@
 #include "cli/robot_facts.hpp"
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <variant>
 #include <vector>
 
 #include "dynamics/crba.hpp"
+#include "dynamics/free_floating.hpp"
+#include "dynamics/kinematics.hpp"
 #include "dynamics/rns.hpp"
 #include "dynamics/rns_brackets.hpp"
 #include "model/errors.hpp"
@@ -35,7 +39,101 @@ double conditionNumber(const Eigen::MatrixXd& m) {
   return s(s.size() - 1) > 0.0 ? s(0) / s(s.size() - 1) : INFINITY;
 }
 
+std::string vectorText(const Eigen::Vector3d& v) {
+  std::ostringstream os;
+  const Eigen::Vector3d u = v.array() + 0.0;  // -0 prints as 0
+  os << std::setprecision(4) << std::fixed << "[" << u(0) << ", " << u(1) << ", " << u(2) << "]";
+  return os.str();
+}
+
+Eigen::Vector3d vector3(const nlohmann::json& j) {
+  const auto v = j.get<std::vector<double>>();
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
 }  // namespace
+
+std::optional<std::string> couplingRankWarning(const Eigen::VectorXd& sv, const std::string& whose,
+                                               const std::string& where) {
+  if (sv.size() != 3 || !(sv(2) < kNearSingularRatio * sv(0))) return std::nullopt;
+  if (sv(2) <= kCouplingRankTolerance * sv(0))
+    return whose + " coupling has rank < 3 " + where +
+           " (a planar arm, or a singular pose): their reaction leaves some base rotation axes untouched";
+  std::ostringstream ratio;
+  ratio << std::setprecision(3) << sv(2) / sv(0);
+  return whose + " coupling is nearly rank-deficient " + where + " (sigma_min / sigma_max = " + ratio.str() +
+         "): the RNS turns abruptly near here and the planner's steps get short; move the joints away from "
+         "this configuration if the search struggles";
+}
+
+Eigen::Isometry3d baseAtFixedCom(const RobotModel& model, const Eigen::VectorXd& q_ref,
+                                 const Eigen::Isometry3d& X_IB_ref, const Eigen::VectorXd& q) {
+  Workspace ws(model);
+  forwardKinematics(model, ws, q_ref);
+  compositeInertias(model, ws);
+  const Eigen::Vector3d r_IG = X_IB_ref * ws.com;
+  forwardKinematics(model, ws, q);
+  compositeInertias(model, ws);
+  Eigen::Isometry3d X_IB = X_IB_ref;
+  X_IB.translation() = basePositionForCom(ws, X_IB_ref.linear(), r_IG);
+  return X_IB;
+}
+
+Eigen::Vector3d rollPitchYaw(const Eigen::Matrix3d& R) {
+  // R = Rz(yaw) Ry(pitch) Rx(roll): R(2,0) = -sin(pitch), R(2,1) / R(2,2) = tan(roll),
+  // R(1,0) / R(0,0) = tan(yaw); at pitch = +-pi/2 only roll -+ yaw is defined, yaw = 0 is taken.
+  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  if (std::abs(R(2, 0)) > 1.0 - 1e-12) return Eigen::Vector3d(std::atan2(-R(1, 2), R(1, 1)), pitch, 0.0);
+  return Eigen::Vector3d(std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0)));
+}
+
+nlohmann::json framePoses(const RobotModel& model, const Eigen::VectorXd& q, const Eigen::Isometry3d& X_IB) {
+  Workspace ws(model);
+  forwardKinematics(model, ws, q);
+  nlohmann::json out = nlohmann::json::array();
+  for (int f = 0; f < static_cast<int>(model.frames().size()); ++f) {
+    const Eigen::Isometry3d X_IF = X_IB * framePoseInBase(model, ws, f);
+    out.push_back({{"link", model.frames()[f].name},
+                   {"body", model.body(model.frames()[f].body).name},
+                   {"xyz", vec(X_IF.translation())},
+                   {"rpy", vec(rollPitchYaw(X_IF.linear()))}});
+  }
+  return out;
+}
+
+std::string framePosesText(const nlohmann::json& frames) {
+  std::ostringstream os;
+  os << "link poses   (inertial frame, base placed by the fixed CoM; xyz m, rpy rad)\n";
+  for (const auto& f : frames)
+    os << "  " << std::left << std::setw(22) << f["link"].get<std::string>() << " xyz "
+       << vectorText(vector3(f["xyz"])) << "  rpy " << vectorText(vector3(f["rpy"])) << "\n";
+  return os.str();
+}
+
+nlohmann::json goalLinkPositions(const Mission& mission, const RobotModel& model, const Eigen::VectorXd& q,
+                                 const Eigen::Isometry3d& X_IB) {
+  Workspace ws(model);
+  forwardKinematics(model, ws, q);
+  nlohmann::json out = nlohmann::json::array();
+  for (const Mission::Task& task : mission.tasks) {
+    const auto* goal = std::get_if<Mission::LinkGoal>(&task.goal);
+    if (!goal) continue;
+    const Eigen::Vector3d p = X_IB * framePoseInBase(model, ws, *model.findFrame(goal->link)).translation();
+    out.push_back({{"task", task.name},
+                   {"link", goal->link},
+                   {"xyz", vec(p)},
+                   {"goal", vec(goal->xyz)},
+                   {"distance_m", (p - goal->xyz).norm()}});
+  }
+  return out;
+}
+
+std::string goalLinkText(const nlohmann::json& entry) {
+  std::ostringstream os;
+  os << entry["link"].get<std::string>() << " at " << vectorText(vector3(entry["xyz"])) << " m, " << std::setprecision(4)
+     << std::fixed << entry["distance_m"].get<double>() << " m from the goal " << vectorText(vector3(entry["goal"]));
+  return os.str();
+}
 
 nlohmann::json robotFacts(const RobotModel& model, const Eigen::VectorXd& q) {
   Workspace ws(model);
@@ -86,7 +184,10 @@ nlohmann::json robotFacts(const RobotModel& model, const Eigen::VectorXd& q) {
   j["inertia_condition"] = conditionNumber(H);
   j["system_inertia_about_com"] = rows(ws.Hw);
   j["system_inertia_condition"] = conditionNumber(ws.Hw);
-  j["warnings"] = model.warnings();
+  std::vector<std::string> warnings = model.warnings();
+  if (const auto w = couplingRankWarning(ws.coupling_singular_values.head(k), "the joints'", "at this configuration"))
+    warnings.push_back(*w);
+  j["warnings"] = warnings;
   return j;
 }
 
@@ -104,7 +205,7 @@ std::string robotFactsText(const nlohmann::json& f) {
   }
   os << "\n";
   const auto wheels = f["wheel_candidates"].get<std::vector<std::string>>();
-  os << "wheels       " << (wheels.empty() ? std::string("none (no continuous joint on the base)") : joinNames(wheels))
+  os << "wheel candidates " << (wheels.empty() ? std::string("none (no continuous joint on the base)") : joinNames(wheels))
      << "\n";
   os << "coupling     rank " << f["rank"].get<int>() << ", singular values";
   for (double s : f["coupling_singular_values"].get<std::vector<double>>()) os << " " << s;

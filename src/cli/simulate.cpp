@@ -97,8 +97,9 @@ void printReport(const Mission& mission, const std::string& csv, const Simulatio
 }
 
 int runSimulate(const SimulateOptions& opt) {
-  const Mission mission = parseMissionFile(opt.mission);
+  Mission mission = parseMissionFile(opt.mission);
   const MissionScene scene = loadMissionScene(mission);
+  wrapContinuousJointGoals(mission, *scene.model);  // as plan does (its notes are plan's to show)
   TrajectoryFile file = readTrajectoryCsv(opt.trajectory, scene.model->jointNames());
   const std::filesystem::path spans_path = std::filesystem::path(opt.trajectory).parent_path() / "trajectory.json";
   if (std::filesystem::exists(spans_path)) {

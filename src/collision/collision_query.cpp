@@ -9,6 +9,7 @@
 #include "dynamics/crba.hpp"
 #include "dynamics/free_floating.hpp"
 #include "dynamics/kinematics.hpp"
+#include "model/limits.hpp"
 
 namespace rnsplan {
 namespace {
@@ -196,6 +197,21 @@ double nearest(const CollisionWorld& world, CollisionWorkspace& ws, const Eigen:
   return result.distance;
 }
 
+// Largest distance the base can move while the CoM stays fixed, m: each body's CoM is within
+// r_b of the base origin (its chain's joint offsets and prismatic ranges), so it moves by at
+// most 2 r_b, and the base by the bodies' mass-weighted sum.
+double baseShiftBound(const RobotModel& model) {
+  std::vector<double> reach(static_cast<std::size_t>(model.numBodies()), 0.0);
+  double shift = 0.0;
+  for (int b = 1; b < model.numBodies(); ++b) {
+    const Body& body = model.body(b);
+    reach[b] = reach[body.parent] + body.X_PJ.translation().norm() +
+               (body.joint_type == JointType::Prismatic ? std::max(std::abs(body.lower), std::abs(body.upper)) : 0.0);
+    shift += body.inertia.mass / model.totalMass() * 2.0 * (reach[b] + body.inertia.com.norm());
+  }
+  return shift;
+}
+
 }  // namespace
 
 Eigen::Isometry3d freeFloatingBasePose(const RobotModel& model, Workspace& ws, const FreeFloatingBase& base,
@@ -245,6 +261,62 @@ double clearance(const CollisionWorld& world, CollisionWorkspace& ws, const Free
                  const Eigen::VectorXd& q, const ClearanceRequest& request, ClearanceResult& result) {
   checkJoints(world, q);
   return nearest(world, ws, freeFloatingBasePose(world.model(), ws.dynamics, base, q), request, result);
+}
+
+std::vector<ShapeHoldingPoint> shapesHoldingPoint(const CollisionWorld& world, CollisionWorkspace& ws,
+                                                  const Eigen::Isometry3d& X_IB, const Eigen::VectorXd& q,
+                                                  const Eigen::Vector3d& p_I, bool obstacles,
+                                                  const std::vector<int>& bodies) {
+  // The smallest shape size limits.hpp allows (GJK/EPA resolve it): the point's distance to
+  // within 1e-6 m.
+  constexpr double kPointRadius = 1e-6;
+  checkJoints(world, q);
+  forwardKinematics(world.model(), ws.dynamics, q);
+  placeRobot(world, ws, X_IB, 0.0);
+  Eigen::Isometry3d X_IP = Eigen::Isometry3d::Identity();
+  X_IP.translation() = p_I;
+  const fcl::CollisionObjectd point(std::make_shared<fcl::Sphered>(kPointRadius), X_IP);
+  std::vector<ShapeHoldingPoint> out;
+  const auto offer = [&](const fcl::CollisionObjectd& shape, const std::string& name, bool obstacle) {
+    if (isMesh(shape)) return;
+    const double d = pairDistance(ws, point, shape) - kPointRadius;
+    if (d < 0.0) out.push_back(ShapeHoldingPoint{name, obstacle, -d});
+  };
+  if (obstacles) {
+    std::vector<fcl::CollisionObjectd*> objects;
+    world.environment().getObjects(objects);
+    for (const fcl::CollisionObjectd* o : objects) offer(*o, world.obstacles()[obstacleIndex(*o)].name, true);
+  }
+  for (std::size_t i = 0; i < world.robotGeometries().size(); ++i)
+    if (std::find(bodies.begin(), bodies.end(), world.robotGeometries()[i].body) != bodies.end())
+      offer(ws.robot[i], world.robotGeometries()[i].link, false);
+  return out;
+}
+
+std::optional<std::string> shapeAtFramePoint(const CollisionWorld& world, const Eigen::Isometry3d& X_IB,
+                                             const Eigen::VectorXd& q, int frame_index, const Eigen::Vector3d& p_I) {
+  const Frame& frame = world.model().frames()[frame_index];
+  CollisionWorkspace cws(world);
+  forwardKinematics(world.model(), cws.dynamics, q);
+  const Eigen::Vector3d p_frame = X_IB * (bodyPoseInBase(cws.dynamics, frame.body) * frame.X_BF).translation();
+  if (shapesHoldingPoint(world, cws, X_IB, q, p_frame, false, {frame.body}).empty())
+    return std::nullopt;
+  const auto checked_with_frame_body = [&](const std::string& base_link) {
+    const std::vector<RobotGeometry>& g = world.robotGeometries();
+    for (const auto& [a, b] : world.selfPairs())
+      if ((g[a].body == 0 && g[a].link == base_link && g[b].body == frame.body) ||
+          (g[b].body == 0 && g[b].link == base_link && g[a].body == frame.body))
+        return true;
+    return false;
+  };
+  const double shift = baseShiftBound(world.model());
+  for (const ShapeHoldingPoint& s : shapesHoldingPoint(world, cws, X_IB, q, p_I, true, {0})) {
+    if (s.obstacle) return "obstacle \"" + s.name + "\"";
+    if (s.depth > shift && checked_with_frame_body(s.name))
+      return "the base (link \"" + s.name + "\", " + rnsplan::shortNumber(s.depth) + " m deep, more than the " +
+             rnsplan::shortNumber(shift) + " m the base can move)";
+  }
+  return std::nullopt;
 }
 
 }  // namespace rnsplan

@@ -20,6 +20,7 @@
 
 #include <Eigen/Geometry>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -88,5 +89,28 @@ double clearance(const CollisionWorld& world, CollisionWorkspace& ws, const Eige
                  const Eigen::VectorXd& q, const ClearanceRequest& request, ClearanceResult& result);
 double clearance(const CollisionWorld& world, CollisionWorkspace& ws, const FreeFloatingBase& base,
                  const Eigen::VectorXd& q, const ClearanceRequest& request, ClearanceResult& result);
+
+// A shape that holds a point, and how deep the point lies below its surface (m, >= 0).
+struct ShapeHoldingPoint {
+  std::string name;       // the obstacle's name, or the URDF link of the robot shape
+  bool obstacle = false;
+  double depth = 0.0;
+};
+
+// The shapes that hold the point p_I (inertial frame, m): every primitive obstacle when
+// `obstacles`, and the robot shapes on `bodies` placed at X_IB and q. FCL signed distance of a
+// point-sized sphere; meshes are skipped (FCL's mesh distance is to the surface, inside or out).
+std::vector<ShapeHoldingPoint> shapesHoldingPoint(const CollisionWorld& world, CollisionWorkspace& ws,
+                                                  const Eigen::Isometry3d& X_IB, const Eigen::VectorXd& q,
+                                                  const Eigen::Vector3d& p_I, bool obstacles,
+                                                  const std::vector<int>& bodies);
+
+// Whether placing the origin of link frame frame_index at p_I (inertial) makes its body's
+// collision shapes overlap an obstacle or the base, whatever the joints: the frame's origin
+// lies inside its own shapes, and p_I inside an obstacle, or inside a base shape that is
+// checked against that body deeper than the base can move while the CoM stays fixed (from its
+// pose X_IB at q). Names the shape ("obstacle \"box\""), or nullopt.
+std::optional<std::string> shapeAtFramePoint(const CollisionWorld& world, const Eigen::Isometry3d& X_IB,
+                                             const Eigen::VectorXd& q, int frame_index, const Eigen::Vector3d& p_I);
 
 }  // namespace rnsplan

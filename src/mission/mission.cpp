@@ -325,7 +325,7 @@ class Reader {
 // --- the sections of a mission ------------------------------------------------------------
 
 Mission::Robot parseRobot(const Reader& r, const json& j, const std::string& p) {
-  r.object(j, p, {"urdf", "reaction_wheels", "disabled_collisions", "padding_m"});
+  r.object(j, p, {"urdf", "reaction_wheels", "disabled_collisions", "locked_joints", "padding_m"});
   Mission::Robot robot;
   const json& urdf = r.require(j, p, "urdf", "the robot's URDF file, relative to the mission file");
   robot.urdf = r.string(urdf, child(p, "urdf"), "URDF file path, relative to the mission file");
@@ -344,6 +344,8 @@ Mission::Robot parseRobot(const Reader& r, const json& j, const std::string& p) 
                                              r.string(pair[1], child(pi, 1), "link name"));
     }
   }
+  if (const json* v = Reader::find(j, "locked_joints"))
+    robot.locked_joints = r.joints(*v, child(p, "locked_joints"), false);
   if (const json* v = Reader::find(j, "padding_m")) {
     robot.padding_m = r.nonNegative(*v, child(p, "padding_m"), "m");
     if (robot.padding_m != 0.0 && !limits::kPadding.contains(robot.padding_m))
@@ -711,6 +713,15 @@ Mission parseMissionFile(const std::string& path) {
   return parseMissionJson(doc, path);
 }
 
+RobotModel loadMissionRobot(const Mission& mission, bool strict_inertia) {
+  UrdfLoadOptions options;
+  options.strict = strict_inertia;
+  options.locked_joints = mission.robot.locked_joints;
+  options.locked_joints_file = mission.source;
+  options.locked_joints_place = "/robot/locked_joints";
+  return loadUrdfFile(mission.robot.urdf_path, options);
+}
+
 void validateMissionAgainstRobot(const Mission& m, const RobotModel& model) {
   const Reader r(m.source);
   const std::string robot = "robot " + quote(model.name());
@@ -722,6 +733,9 @@ void validateMissionAgainstRobot(const Mission& m, const RobotModel& model) {
   };
   const auto joint = [&](const std::string& name, const std::string& pointer) {
     const std::optional<int> j = model.findJoint(name);
+    if (!j && m.robot.locked_joints.count(name))
+      r.fail(pointer, "joint " + quote(name) + " is locked (/robot/locked_joints): it does not move; unlock it "
+                      "or leave it out here");
     if (!j)
       r.fail(pointer, "no joint " + quote(name) + " in " + robot + " (" + suggestion(name, joints) +
                           "joints: " + joinNames(joints) + ")");
@@ -793,6 +807,53 @@ void validateMissionAgainstRobot(const Mission& m, const RobotModel& model) {
         r.fail(p, quote(name) + " is a reaction wheel (/robot/reaction_wheels); compensators are arm joints");
     }
   }
+}
+
+std::vector<std::string> wrapContinuousJointGoals(Mission& m, const RobotModel& model) {
+  std::vector<std::string> notes;
+  for (Mission::Task& task : m.tasks) {
+    auto* goal = std::get_if<Mission::JointGoal>(&task.goal);
+    if (!goal) continue;
+    for (auto& [name, value] : goal->joints) {
+      const int j = *model.findJoint(name);
+      if (model.jointBody(j).joint_type != JointType::Continuous) continue;
+      const auto start = m.start.joints.find(name);
+      const double from = start == m.start.joints.end() ? 0.0 : start->second;
+      const double turns = std::round((value - from) / (2.0 * M_PI));
+      if (turns == 0.0) continue;
+      const double wrapped = value - turns * 2.0 * M_PI;
+      notes.push_back("task " + quote(task.name) + ": continuous joint " + quote(name) + " goal " + number(value) +
+                      " rad is planned as " + number(wrapped) + " rad, the same angle " +
+                      number(std::abs(turns)) + " turn(s) nearer its start value " + number(from) +
+                      " rad (angles are in radians; was it written in degrees?)");
+      value = wrapped;
+    }
+  }
+  return notes;
+}
+
+std::vector<std::string> degreeLikeAngles(const Mission& m, const RobotModel& model) {
+  std::vector<std::string> warnings;
+  const auto rpy = [&](const Eigen::Vector3d& a, const std::string& pointer) {
+    if (a.cwiseAbs().maxCoeff() > M_PI)
+      warnings.push_back(m.source + ": " + pointer + ": [" + number(a(0)) + ", " + number(a(1)) + ", " +
+                         number(a(2)) + "] has an angle beyond pi; rpy is in radians (degrees? 90 deg = 1.5708 rad)");
+  };
+  rpy(m.start.base_pose.rpy, "/start/base_pose/rpy");
+  for (std::size_t i = 0; i < m.environment.size(); ++i)
+    rpy(m.environment[i].pose.rpy, child(child(child("/environment", i), "pose"), "rpy"));
+  for (std::size_t i = 0; i < m.tasks.size(); ++i) {
+    const std::string pg = child(child("/tasks", i), "goal");
+    if (const auto* g = std::get_if<Mission::LinkGoal>(&m.tasks[i].goal)) {
+      if (g->rpy) rpy(*g->rpy, child(pg, "rpy"));
+      continue;
+    }
+    for (const auto& [name, value] : std::get<Mission::JointGoal>(m.tasks[i].goal).joints)
+      if (model.jointBody(*model.findJoint(name)).joint_type == JointType::Revolute && std::abs(value) > 2.0 * M_PI)
+        warnings.push_back(m.source + ": " + child(child(pg, "joints"), name) + ": " + number(value) +
+                           " rad is more than a full turn; joint values are in radians (degrees?)");
+  }
+  return warnings;
 }
 
 }  // namespace rnsplan

@@ -50,6 +50,7 @@ struct Mission {
     std::string urdf_path;  // resolved against the mission file's directory; the file exists
     std::vector<std::string> reaction_wheels;  // joint names, no repeats
     std::vector<std::pair<std::string, std::string>> disabled_collisions;  // link name pairs
+    JointValues locked_joints;  // held at these positions and merged into their parent as fixed
     double padding_m = 0.0;  // clearance margin between any two checked shapes, m, >= 0
   };
 
@@ -161,10 +162,25 @@ Mission parseMissionFile(const std::string& path);
 // directory. Referenced files must exist.
 Mission parseMissionJson(const nlohmann::json& doc, const std::string& source_path);
 
+// The robot of a mission: its URDF with robot.locked_joints locked (errors name the mission
+// file and /robot/locked_joints).
+RobotModel loadMissionRobot(const Mission& mission, bool strict_inertia = false);
+
 // Checks the mission against its robot: joints and links named in start, goals,
 // disabled_collisions, reaction_wheels and compensators exist, joint values lie within the URDF
 // limits, wheels are continuous joints on the base (validateWheels), compensators are not wheels
 // and goals do not name wheels.
 void validateMissionAgainstRobot(const Mission& mission, const RobotModel& model);
+
+// Goals of continuous joints moved by whole turns to the equivalent angle nearest the joint's
+// start value (the planner bounds a continuous joint to one turn either way of its start, so
+// a goal of 45 rad, degrees written as radians, would be out of reach). Returns one note per
+// goal moved ("task "t": continuous joint "j" goal 45 rad is 1.0177 rad plus 7 turns; ..."),
+// for the caller to show. Call after validateMissionAgainstRobot.
+std::vector<std::string> wrapContinuousJointGoals(Mission& mission, const RobotModel& model);
+
+// Angles that look like degrees: rpy components beyond pi (goals, obstacles, base pose) and
+// goals of revolute joints beyond 2 pi. One warning each, naming the JSON pointer.
+std::vector<std::string> degreeLikeAngles(const Mission& mission, const RobotModel& model);
 
 }  // namespace rnsplan

@@ -178,6 +178,15 @@ class Builder {
     bodies_[0].name = root->name;
     masses_.emplace_back();
     visit(*root, 0, Eigen::Isometry3d::Identity());
+    for (const auto& entry : options_.locked_joints)
+      if (std::find(locked_.begin(), locked_.end(), entry.first) == locked_.end()) {
+        std::vector<std::string> moving;
+        for (const auto& [name, joint] : urdf_.joints_)
+          if (joint->type != urdf::Joint::FIXED) moving.push_back(name);
+        throw InputError(options_.locked_joints_file, options_.locked_joints_place + "/" + entry.first,
+                         "no moving joint \"" + entry.first + "\" in " + source_ + " (moving joints: " +
+                             joinNames(moving) + ")");
+      }
     // Every link but the root has a parent in urdfdom's tree, so one the walk missed belongs to a
     // closed chain detached from the root.
     if (frames_.size() != urdf_.links_.size())
@@ -218,9 +227,38 @@ class Builder {
         visit(*child, body, X_BL * X_LJ);
         continue;
       }
+      if (const auto locked = options_.locked_joints.find(joint->name); locked != options_.locked_joints.end()) {
+        visit(*child, body, X_BL * X_LJ * lockedMotion(*joint, locked->second));
+        continue;
+      }
       const int child_body = addMovingBody(*joint, body, X_BL * X_LJ);
       visit(*child, child_body, Eigen::Isometry3d::Identity());
     }
+  }
+
+  // The motion of a locked joint at `value`, in its joint frame (as forwardKinematics moves it):
+  // a translation along the axis (prismatic) or a rotation about it. The value must lie within
+  // the joint's limits.
+  Eigen::Isometry3d lockedMotion(const urdf::Joint& joint, double value) {
+    const std::string place = options_.locked_joints_place + "/" + joint.name;
+    const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+    if (!axis.allFinite() || axis.norm() < 1e-9)
+      throw InputError(source_, "joint \"" + joint.name + "\" <axis>", "the joint axis is zero or not finite");
+    const bool bounded = joint.type != urdf::Joint::CONTINUOUS && joint.limits;
+    if (joint.type != urdf::Joint::REVOLUTE && joint.type != urdf::Joint::CONTINUOUS &&
+        joint.type != urdf::Joint::PRISMATIC)
+      throw InputError(options_.locked_joints_file, place, "only revolute, continuous and prismatic joints can be locked");
+    if (bounded && (value < joint.limits->lower || value > joint.limits->upper))
+      throw InputError(options_.locked_joints_file, place,
+                       shortNumber(value) + " is outside the URDF limits [" + shortNumber(joint.limits->lower) + ", " +
+                           shortNumber(joint.limits->upper) + "] of joint \"" + joint.name + "\"");
+    locked_.push_back(joint.name);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    if (joint.type == urdf::Joint::PRISMATIC)
+      X.translation() = value * axis.normalized();
+    else
+      X.linear() = Eigen::AngleAxisd(value, axis.normalized()).toRotationMatrix();
+    return X;
   }
 
   int addMovingBody(const urdf::Joint& joint, int parent, const Eigen::Isometry3d& X_PJ) {
@@ -441,6 +479,7 @@ class Builder {
   std::vector<std::vector<PartialMass>> masses_;
   std::vector<Frame> frames_;
   std::vector<std::string> warnings_;
+  std::vector<std::string> locked_;  // the locked joints met in the walk
 };
 
 }  // namespace

@@ -2,6 +2,7 @@
 // failures throw InputError naming the file, the element and the fix.
 #pragma once
 
+#include <map>
 #include <string>
 
 #include "model/robot_model.hpp"
@@ -11,6 +12,11 @@ namespace rnsplan {
 struct UrdfLoadOptions {
   // Refuse (instead of warn about) inertias that violate the triangle inequality.
   bool strict = false;
+  // Moving joints held at these positions (rad, m) and merged into their parent body as fixed
+  // joints are. Names that are not moving joints of the URDF, and positions outside a joint's
+  // limits, are refused, naming locked_joints_file and "<locked_joints_place>/<joint>".
+  std::map<std::string, double> locked_joints;
+  std::string locked_joints_file, locked_joints_place = "locked_joints";
 };
 
 RobotModel loadUrdfFile(const std::string& path, const UrdfLoadOptions& options = {});

@@ -71,6 +71,17 @@ std::string wheelsCsv(const WheelSchedule& w) {
   return out;
 }
 
+std::optional<std::string> largeOutputWarning(const Trajectory& trajectory, std::size_t bytes) {
+  if (bytes <= kLargeOutputBytes || trajectory.samples.empty()) return std::nullopt;
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "the outputs take %.0f MB (%zu samples over %.0f s at output.dt %g s); a larger output.dt (or "
+                "plan --dt) makes them smaller",
+                static_cast<double>(bytes) / (1 << 20), trajectory.samples.size(), trajectory.samples.back().t,
+                trajectory.dt);
+  return std::string(text);
+}
+
 void writeFileAtomically(const std::string& path, const std::string& text) {
   const std::filesystem::path target(path);
   const std::filesystem::path tmp =
