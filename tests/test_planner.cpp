@@ -352,10 +352,24 @@ std::string writeMission(const std::string& name, const std::function<void(nlohm
   return path;
 }
 
+// Six walls 3 cm thick closing a 24 cm cube around servicer7-reach-handle's goal point: the
+// point is free, but no collision-free path reaches it (a goal inside an obstacle is refused
+// by check instead).
+void addCage(nlohmann::json& m) {
+  const double goal[3] = {2.5, 0.0, 1.45};
+  for (int axis = 0; axis < 3; ++axis)
+    for (const double side : {-1.0, 1.0}) {
+      nlohmann::json xyz = {goal[0], goal[1], goal[2]}, size = {0.3, 0.3, 0.3};
+      xyz[axis] = goal[axis] + side * 0.135;
+      size[axis] = 0.03;
+      m["environment"].push_back({{"name", "cage" + std::to_string(2 * axis + (side > 0))}, {"box", size},
+                                  {"pose", {{"xyz", xyz}}}});
+    }
+}
+
 TEST(PlanCli, BlockedGoalFailsWithAReasonAndExitOne) {
-  // The goal point sits inside a closed shell of obstacles around it: no collision-free path.
   const std::string path = writeMission("servicer7-reach-handle", [](nlohmann::json& m) {
-    m["environment"].push_back({{"name", "cage"}, {"sphere", 0.25}, {"pose", {{"xyz", {2.5, 0.0, 1.45}}}}});
+    addCage(m);
     m["planner"]["max_propagations"] = 30000;
   });
   const std::string out = tempDir("blocked");
@@ -385,7 +399,7 @@ TEST(PlanCli, SamplesTooCoarseToHoldTheAttitudeAreNotASolution) {
 TEST(PlanCli, InterruptStopsTheSearchWritesTheReportAndExits130) {
   // A blocked goal with a large budget keeps the search running until SIGINT arrives.
   const std::string path = writeMission("servicer7-reach-handle", [](nlohmann::json& m) {
-    m["environment"].push_back({{"name", "cage"}, {"sphere", 0.25}, {"pose", {{"xyz", {2.5, 0.0, 1.45}}}}});
+    addCage(m);
     m["planner"]["max_propagations"] = 100000000;
     m["planner"]["time_limit_s"] = 600;
   });

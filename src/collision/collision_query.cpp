@@ -2,6 +2,10 @@
 // narrowphase) and robot shapes against the environment's AABB tree.
 #include "collision/collision_query.hpp"
 
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <stdexcept>
@@ -197,6 +201,19 @@ double nearest(const CollisionWorld& world, CollisionWorkspace& ws, const Eigen:
   return result.distance;
 }
 
+// Distance from p_W, a point inside the placed primitive o, to its surface, m (0 for meshes):
+// the nearest face of a box, the sphere's radius less the distance to its centre, the nearer of
+// a cylinder's mantle and caps.
+double primitiveDepth(const fcl::CollisionObjectd& o, const Eigen::Vector3d& p_W) {
+  const Eigen::Vector3d p = o.getTransform().inverse() * p_W;
+  const fcl::CollisionGeometryd* g = o.collisionGeometry().get();
+  if (const auto* box = dynamic_cast<const fcl::Boxd*>(g)) return (0.5 * box->side - p.cwiseAbs()).minCoeff();
+  if (const auto* sphere = dynamic_cast<const fcl::Sphered*>(g)) return sphere->radius - p.norm();
+  if (const auto* cylinder = dynamic_cast<const fcl::Cylinderd*>(g))
+    return std::min(cylinder->radius - p.head<2>().norm(), 0.5 * cylinder->lz - std::abs(p.z()));
+  return 0.0;
+}
+
 // Largest distance the base can move while the CoM stays fixed, m: each body's CoM is within
 // r_b of the base origin (its chain's joint offsets and prismatic ranges), so it moves by at
 // most 2 r_b, and the base by the bodies' mass-weighted sum.
@@ -267,8 +284,9 @@ std::vector<ShapeHoldingPoint> shapesHoldingPoint(const CollisionWorld& world, C
                                                   const Eigen::Isometry3d& X_IB, const Eigen::VectorXd& q,
                                                   const Eigen::Vector3d& p_I, bool obstacles,
                                                   const std::vector<int>& bodies) {
-  // The smallest shape size limits.hpp allows (GJK/EPA resolve it): the point's distance to
-  // within 1e-6 m.
+  // The smallest shape size limits.hpp allows: inside to within 1e-6 m. FCL's unsigned distance
+  // of a sphere to a primitive is closed-form and -1 on overlap; its signed one (libccd EPA)
+  // does not terminate on so small a sphere.
   constexpr double kPointRadius = 1e-6;
   checkJoints(world, q);
   forwardKinematics(world.model(), ws.dynamics, q);
@@ -278,9 +296,8 @@ std::vector<ShapeHoldingPoint> shapesHoldingPoint(const CollisionWorld& world, C
   const fcl::CollisionObjectd point(std::make_shared<fcl::Sphered>(kPointRadius), X_IP);
   std::vector<ShapeHoldingPoint> out;
   const auto offer = [&](const fcl::CollisionObjectd& shape, const std::string& name, bool obstacle) {
-    if (isMesh(shape)) return;
-    const double d = pairDistance(ws, point, shape) - kPointRadius;
-    if (d < 0.0) out.push_back(ShapeHoldingPoint{name, obstacle, -d});
+    if (isMesh(shape) || unsignedDistance(ws, point, shape) >= 0.0) return;
+    out.push_back(ShapeHoldingPoint{name, obstacle, primitiveDepth(shape, p_I)});
   };
   if (obstacles) {
     std::vector<fcl::CollisionObjectd*> objects;
