@@ -6,6 +6,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "collision/collision_query.hpp"
@@ -459,15 +460,16 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
         // them help; a nearer intermediate goal shortens what one search must find.
         const bool idle_wheels = mission.reaction.wheels == WheelMode::Off && !scene.wheels.empty();
         std::ostringstream help;
-        if (report.time_cap_hit)
-          help << "; the time limit ended the search: raise planner.time_limit_s (now "
-               << shortNumber(mission.planner.time_limit_s) << " s) or plan --time-limit";
-        else if (report.propagations >= budget)
-          help << "; the work budget ended the search: raise planner.max_propagations (now " << budget
-               << (mission.planner.max_propagations ? "" : ", the default") << ")";
-        if (!interrupted && (report.time_cap_hit || report.propagations >= budget))
+        if (!interrupted && (report.time_cap_hit || report.propagations >= budget)) {
+          if (report.time_cap_hit)
+            help << "; the time limit ended the search: raise planner.time_limit_s (now "
+                 << shortNumber(mission.planner.time_limit_s) << " s) or plan --time-limit";
+          else
+            help << "; the work budget ended the search: raise planner.max_propagations (now " << budget
+                 << (mission.planner.max_propagations ? "" : ", the default") << ")";
           help << (idle_wheels ? "; or let the reaction wheels help (reaction.wheels \"assist\")" : "")
                << "; or add a task with a nearer intermediate goal before this one";
+        }
         report.reason = reason + help.str();
       } else {
         for (PathPiece& piece : pieces) {
