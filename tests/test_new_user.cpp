@@ -486,8 +486,13 @@ TEST_F(NewUser, LockedJointsAreFixedAtTheirValueAndCheckSaysWhichJointsMove) {
   EXPECT_EQ(facts["dof"].get<int>(), 5);
   const Eigen::Vector3d start(0.0, 0.2, 0.5), q(0.1, 0.2, 0.5);
   const Eigen::Vector3d expected = HandKinematics(start).com() - HandKinematics(q).com() + HandKinematics(q).ee();
-  for (const json& f : facts["frames"])
-    if (f["link"] == "ee") EXPECT_LT((vector3(f["xyz"]) - expected).norm(), 1e-12) << f.dump();
+  int seen = 0;
+  for (const json& f : facts["frames"]) {
+    if (f["link"] != "ee") continue;
+    ++seen;
+    EXPECT_LT((vector3(f["xyz"]) - expected).norm(), 1e-12) << f.dump();
+  }
+  EXPECT_EQ(seen, 1) << inspect.out;
 
   // Naming a locked joint elsewhere, an unknown joint, or a value outside the limits: refused.
   const auto refused = [&](const std::function<void(json&)>& edit, const std::string& message) {
@@ -501,6 +506,16 @@ TEST_F(NewUser, LockedJointsAreFixedAtTheirValueAndCheckSaysWhichJointsMove) {
           "/robot/locked_joints/j9: no moving joint \"j9\"");
   refused([](json& m) { m["robot"]["locked_joints"] = {{"j2", 2.5}}; },
           "/robot/locked_joints/j2: 2.5 is outside the URDF limits [-2, 2]");
+  refused([](json& m) { m["robot"]["locked_joints"] = {{"rw1", 0.0}}; },
+          "/robot/reaction_wheels/0: joint \"rw1\" is locked (/robot/locked_joints)");
+  refused(
+      [](json& m) {
+        m["robot"]["locked_joints"] = {{"j1", 0}, {"j2", 0}, {"j3", 0}, {"rw1", 0}, {"rw2", 0}, {"rw3", 0}};
+        m["robot"].erase("reaction_wheels");
+        m["reaction"]["wheels"] = "off";
+        m["tasks"][0]["goal"] = {{"link", "ee"}, {"xyz", {0.9, 0, 1.1}}};
+      },
+      "/robot/locked_joints: locks every moving joint of robot \"arm3\"");
 }
 
 }  // namespace

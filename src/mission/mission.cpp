@@ -719,7 +719,11 @@ RobotModel loadMissionRobot(const Mission& mission, bool strict_inertia) {
   options.locked_joints = mission.robot.locked_joints;
   options.locked_joints_file = mission.source;
   options.locked_joints_place = "/robot/locked_joints";
-  return loadUrdfFile(mission.robot.urdf_path, options);
+  RobotModel model = loadUrdfFile(mission.robot.urdf_path, options);
+  if (model.numJoints() == 0 && !mission.robot.locked_joints.empty())
+    throw InputError(mission.source, "/robot/locked_joints",
+                     "locks every moving joint of robot " + quote(model.name()) + ": leave the joints the tasks move free");
+  return model;
 }
 
 void validateMissionAgainstRobot(const Mission& m, const RobotModel& model) {
@@ -731,11 +735,15 @@ void validateMissionAgainstRobot(const Mission& m, const RobotModel& model) {
     return std::find(m.robot.reaction_wheels.begin(), m.robot.reaction_wheels.end(), name) !=
            m.robot.reaction_wheels.end();
   };
-  const auto joint = [&](const std::string& name, const std::string& pointer) {
-    const std::optional<int> j = model.findJoint(name);
-    if (!j && m.robot.locked_joints.count(name))
+  // A joint of robot.locked_joints is not in the model: named elsewhere, it is refused as locked.
+  const auto failIfLocked = [&](const std::string& name, const std::string& pointer) {
+    if (m.robot.locked_joints.count(name))
       r.fail(pointer, "joint " + quote(name) + " is locked (/robot/locked_joints): it does not move; unlock it "
                       "or leave it out here");
+  };
+  const auto joint = [&](const std::string& name, const std::string& pointer) {
+    const std::optional<int> j = model.findJoint(name);
+    if (!j) failIfLocked(name, pointer);
     if (!j)
       r.fail(pointer, "no joint " + quote(name) + " in " + robot + " (" + suggestion(name, joints) +
                           "joints: " + joinNames(joints) + ")");
@@ -759,6 +767,8 @@ void validateMissionAgainstRobot(const Mission& m, const RobotModel& model) {
     }
   };
 
+  for (std::size_t i = 0; i < m.robot.reaction_wheels.size(); ++i)
+    failIfLocked(m.robot.reaction_wheels[i], child("/robot/reaction_wheels", i));
   validateWheels(model, m.robot.reaction_wheels, m.source, "/robot/reaction_wheels");
   for (std::size_t i = 0; i < m.robot.disabled_collisions.size(); ++i) {
     const std::string p = child("/robot/disabled_collisions", i);
