@@ -351,10 +351,11 @@ void checkTaskSpans(const Mission& mission, const Trajectory& trajectory, const 
   std::vector<std::string> expected, found;
   for (const Mission::Task& t : mission.tasks) expected.push_back(t.name);
   for (const TaskSpan& s : spans) found.push_back(s.name);
-  if (found != expected)
+  // A plan whose later task failed writes the tasks solved before it: a leading part.
+  if (found.empty() || found.size() > expected.size() || !std::equal(found.begin(), found.end(), expected.begin()))
     throw InputError(source, "/tasks", "the task names (" + joinNames(found) + ") are not the mission's tasks (" +
-                                           joinNames(expected) + ", in this order): is it the trajectory of " +
-                                           mission.source + "?");
+                                           joinNames(expected) + ", in this order) or their first ones: is it the "
+                                           "trajectory of " + mission.source + "?");
   const double t_end = trajectory.samples.back().t;
   for (std::size_t i = 0; i < spans.size(); ++i)
     if (spans[i].end > t_end + kSpanEndSlack || spans[i].start < trajectory.samples.front().t - kSpanEndSlack)

@@ -138,8 +138,8 @@ struct SimulationReport {
 };
 
 // Checks task spans (trajectory.json's "tasks") against the mission and the trajectory: the
-// mission's task names in order, ends within the trajectory's time. Throws InputError naming
-// source.
+// mission's task names in order (all, or the first ones: the solved part of an unsolved plan),
+// ends within the trajectory's time. Throws InputError naming source.
 void checkTaskSpans(const Mission& mission, const Trajectory& trajectory, const std::vector<TaskSpan>& spans,
                     const std::string& source);
 

@@ -463,6 +463,10 @@ TEST_F(NewUser, LaterFailedTaskKeepsTheSolvedPrefix) {
   EXPECT_GE(t_end, first_end - 1e-9);
   EXPECT_LT(t_end, first_end + 0.01 + 1e-9);  // the first sample at or after the end (output.dt 0.01)
   EXPECT_TRUE(std::filesystem::exists(out() + "/wheels.csv"));
+  // simulate takes the solved part and checks the tasks it holds.
+  const CliRun sim = runCli("simulate " + path + " " + out() + "/trajectory.csv");
+  EXPECT_EQ(sim.exit_code, 0) << sim.output();
+  EXPECT_NE(sim.out.find("task \"first\" joint error"), std::string::npos) << sim.out;
 }
 
 // ---- 4: locked joints -----------------------------------------------------------------------------
