@@ -245,8 +245,7 @@ MissionScene loadMissionScene(const Mission& mission) {
   }
 
   // Every colliding pair at once, and the disabled_collisions entries that would accept the
-  // self pairs (links that touch at the start by design: neighbours across a massless joint
-  // frame, overlapping covers).
+  // self pairs that touch by design (touchingByDesign); the others need other start joints.
   CollisionWorkspace cws(*scene.world);
   CollisionRequest request;
   request.max_pairs = std::numeric_limits<std::size_t>::max();
@@ -261,11 +260,12 @@ MissionScene loadMissionScene(const Mission& mission) {
       const CollisionPair& p = hit.pairs[k];
       os << (k ? ", " : "") << "link \"" << p.link << "\" and " << (p.obstacle ? "obstacle" : "link") << " \""
          << p.other << "\"";
-      if (!p.obstacle) disable << (disable.tellp() > 0 ? ", " : "") << "[\"" << p.link << "\", \"" << p.other << "\"]";
+      if (const auto why = p.obstacle ? std::nullopt : touchingByDesign(*scene.world, scene.X_IB_start, p))
+        disable << (disable.tellp() > 0 ? ", " : "") << "[\"" << p.link << "\", \"" << p.other << "\"] (" << *why
+                << ")";
     }
     os << "; move the start joints or the obstacles";
-    if (disable.tellp() > 0)
-      os << ", or, where links touch by design, add to /robot/disabled_collisions: " << disable.str();
+    if (disable.tellp() > 0) os << "; pairs that touch by design go in /robot/disabled_collisions: " << disable.str();
     os << ". q: " << configurationText(*model, scene.q_start);
     throw InputError(mission.source, "/start", os.str());
   }

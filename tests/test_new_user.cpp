@@ -30,8 +30,9 @@ using json = nlohmann::json;
 // top face: j1 about z at (0, 0, 0.6); j2 about y 0.5 m above it; j3 about y 0.5 m along l2's
 // x; frames ee (0.4 m along l3's x, inside l3's box) and tcp (0.6 m, outside it). Link masses
 // 5, 5, 2 kg with CoMs at (0, 0, 0.25), (0.25, 0, 0), (0.2, 0, 0) in their link frames.
-// collisions: give l2 and l3 their boxes (l1 and the base always have theirs).
-std::string armUrdf(bool collisions = true, const std::string& j1_type = "revolute") {
+// collisions: give l2 and l3 their boxes (l1 and the base always have theirs); l3_hub: a
+// 0.6 m sphere around l3's joint, which always holds the top of l1 0.5 m away across l2.
+std::string armUrdf(bool collisions = true, const std::string& j1_type = "revolute", bool l3_hub = false) {
   const auto box = [](const char* size, const char* xyz) {
     return std::string("<collision><origin xyz=\"") + xyz + "\"/><geometry><box size=\"" + size +
            "\"/></geometry></collision>";
@@ -60,7 +61,8 @@ std::string armUrdf(bool collisions = true, const std::string& j1_type = "revolu
     << "<link name=\"l2\">" << inertial(5, "0.25 0 0", 0.01, 0.1, 0.1) << (collisions ? box("0.5 0.1 0.1", "0.25 0 0") : "")
     << "</link>\n"
     << "<link name=\"l3\">" << inertial(2, "0.2 0 0", 0.005, 0.03, 0.03)
-    << (collisions ? box("0.45 0.1 0.1", "0.225 0 0") : "") << "</link>\n"
+    << (collisions ? box("0.45 0.1 0.1", "0.225 0 0") : "")
+    << (l3_hub ? "<collision><geometry><sphere radius=\"0.6\"/></geometry></collision>" : "") << "</link>\n"
     << "<link name=\"ee\"/><link name=\"tcp\"/>\n"
     << "<joint name=\"j1\" type=\"" << j1_type
     << "\"><parent link=\"base\"/><child link=\"l1\"/><origin xyz=\"0 0 0.6\"/><axis xyz=\"0 0 1\"/>"
@@ -353,7 +355,7 @@ TEST_F(NewUser, GoalInsideAnObstacleOrTheBaseIsRefusedNamingTheShape) {
 
 // ---- 6: every colliding pair at the start --------------------------------------------------------
 
-TEST_F(NewUser, StartCollisionsAreReportedAllAtOnceWithTheDisabledCollisionsLines) {
+TEST_F(NewUser, StartCollisionsAreReportedAllAtOnce) {
   // j2 = 0.5, j3 = 1.0 fold l3 down into the base; the post holds l1, the crate l2.
   const std::string path = mission([](json& m) {
     m["start"] = {{"joints", {{"j2", 0.5}, {"j3", 1.0}}}};
@@ -367,8 +369,26 @@ TEST_F(NewUser, StartCollisionsAreReportedAllAtOnceWithTheDisabledCollisionsLine
   for (const char* pair : {"link \"base\" and link \"l3\"", "link \"l1\" and obstacle \"post\"",
                            "link \"l2\" and obstacle \"crate\""})
     EXPECT_NE(e.find(pair), std::string::npos) << pair << " in " << e;
-  EXPECT_NE(e.find("add to /robot/disabled_collisions: [\"base\", \"l3\"]."), std::string::npos) << e;
-  EXPECT_EQ(e.find("[\"l1\", \"post\"]"), std::string::npos) << e;  // obstacles cannot be disabled
+  // l3 in the base is the start's fault, not the design's: nothing to disable.
+  EXPECT_EQ(e.find("disabled_collisions"), std::string::npos) << e;
+}
+
+TEST_F(NewUser, StartSelfCollisionsThatTouchByDesignGetTheirDisabledCollisionsLine) {
+  CliRun r = runCli("check " + mission([](json&) {}, armUrdf(true, "revolute", true)));
+  EXPECT_EQ(r.exit_code, 2) << r.output();
+  EXPECT_NE(r.err.find("pairs that touch by design go in /robot/disabled_collisions: [\"l1\", \"l3\"] (colliding in "
+                       "all 64 configurations sampled within the joint limits)"),
+            std::string::npos)
+      << r.err;
+  // At q = 0 the hub also reaches into the base, but not with l2 raised: not by design.
+  EXPECT_NE(r.err.find("link \"base\" and link \"l3\""), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("[\"base\", \"l3\"]"), std::string::npos) << r.err;
+  // Without l2's box, l1 and l3 are neighbours across a link without shapes.
+  r = runCli("check " + mission([](json&) {}, armUrdf(false, "revolute", true)));
+  EXPECT_EQ(r.exit_code, 2) << r.output();
+  EXPECT_NE(r.err.find("[\"l1\", \"l3\"] (neighbours across link \"l2\", which has no collision shape)"),
+            std::string::npos)
+      << r.err;
 }
 
 // ---- 11: conditioning in inspect -----------------------------------------------------------------

@@ -7,7 +7,9 @@
 #include <fcl/geometry/shape/sphere.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <random>
 #include <stdexcept>
 
 #include "dynamics/crba.hpp"
@@ -334,6 +336,37 @@ std::optional<std::string> shapeAtFramePoint(const CollisionWorld& world, const 
              rnsplan::shortNumber(shift) + " m the base can move)";
   }
   return std::nullopt;
+}
+
+std::optional<std::string> touchingByDesign(const CollisionWorld& world, const Eigen::Isometry3d& X_IB,
+                                            const CollisionPair& pair) {
+  const RobotModel& model = world.model();
+  const int a = model.frames()[*model.findFrame(pair.link)].body, b = model.frames()[*model.findFrame(pair.other)].body;
+  for (const auto& [child, grandparent] : {std::pair{a, b}, std::pair{b, a}}) {
+    if (child == 0 || model.body(child).parent == 0) continue;
+    const int middle = model.body(child).parent;
+    if (model.body(middle).parent == grandparent && model.body(middle).shapes.empty())
+      return "neighbours across link \"" + model.body(middle).name + "\", which has no collision shape";
+  }
+  std::mt19937 random(1);
+  CollisionWorkspace ws(world);
+  CollisionRequest request;
+  request.max_pairs = std::numeric_limits<std::size_t>::max();
+  CollisionResult result;
+  Eigen::VectorXd q(model.numJoints());
+  for (int k = 0; k < kDesignSamples; ++k) {
+    for (int j = 0; j < model.numJoints(); ++j) {
+      const Body& body = model.jointBody(j);
+      const bool bounded = std::isfinite(body.lower) && std::isfinite(body.upper);
+      q(j) = std::uniform_real_distribution<double>(bounded ? body.lower : -M_PI, bounded ? body.upper : M_PI)(random);
+    }
+    inCollision(world, ws, X_IB, q, request, result);
+    const bool hit = std::any_of(result.pairs.begin(), result.pairs.end(), [&](const CollisionPair& p) {
+      return !p.obstacle && ((p.link == pair.link && p.other == pair.other) || (p.link == pair.other && p.other == pair.link));
+    });
+    if (!hit) return std::nullopt;
+  }
+  return "colliding in all " + std::to_string(kDesignSamples) + " configurations sampled within the joint limits";
 }
 
 }  // namespace rnsplan

@@ -113,4 +113,15 @@ std::vector<ShapeHoldingPoint> shapesHoldingPoint(const CollisionWorld& world, C
 std::optional<std::string> shapeAtFramePoint(const CollisionWorld& world, const Eigen::Isometry3d& X_IB,
                                              const Eigen::VectorXd& q, int frame_index, const Eigen::Vector3d& p_I);
 
+// Configurations drawn by touchingByDesign.
+inline constexpr int kDesignSamples = 64;
+
+// Why a colliding self pair touches by design, so that robot.disabled_collisions may accept it,
+// or nullopt: its links are on bodies that are neighbours across a body without collision
+// shapes (a frame between two joints), or the pair collides in each of kDesignSamples
+// configurations drawn uniformly within the joint limits (continuous joints: one turn; fixed
+// seed), the base at X_IB.
+std::optional<std::string> touchingByDesign(const CollisionWorld& world, const Eigen::Isometry3d& X_IB,
+                                            const CollisionPair& pair);
+
 }  // namespace rnsplan
