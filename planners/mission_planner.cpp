@@ -256,6 +256,7 @@ MissionScene loadMissionScene(const Mission& mission) {
     std::ostringstream os, disable;
     os << "the start state is in collision (closest distance " << near.distance << " m, padding "
        << mission.robot.padding_m << " m): ";
+    bool movable = false;  // some pair that other start joints or obstacle poses must separate
     for (std::size_t k = 0; k < hit.pairs.size(); ++k) {
       const CollisionPair& p = hit.pairs[k];
       os << (k ? ", " : "") << "link \"" << p.link << "\" and " << (p.obstacle ? "obstacle" : "link") << " \""
@@ -263,8 +264,10 @@ MissionScene loadMissionScene(const Mission& mission) {
       if (const auto why = p.obstacle ? std::nullopt : touchingByDesign(*scene.world, scene.X_IB_start, p))
         disable << (disable.tellp() > 0 ? ", " : "") << "[\"" << p.link << "\", \"" << p.other << "\"] (" << *why
                 << ")";
+      else
+        movable = true;
     }
-    os << "; move the start joints or the obstacles";
+    if (movable) os << "; move the start joints or the obstacles";
     if (disable.tellp() > 0) os << "; pairs that touch by design go in /robot/disabled_collisions: " << disable.str();
     os << ". q: " << configurationText(*model, scene.q_start);
     throw InputError(mission.source, "/start", os.str());

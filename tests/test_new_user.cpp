@@ -383,6 +383,12 @@ TEST_F(NewUser, StartSelfCollisionsThatTouchByDesignGetTheirDisabledCollisionsLi
   // At q = 0 the hub also reaches into the base, but not with l2 raised: not by design.
   EXPECT_NE(r.err.find("link \"base\" and link \"l3\""), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("[\"base\", \"l3\"]"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("move the start joints"), std::string::npos) << r.err;  // for base - l3
+  // With l2 raised, only the designed pair collides: nothing to move.
+  r = runCli("check " + mission([](json& m) { m["start"] = {{"joints", {{"j2", -1.0}}}}; }, armUrdf(true, "revolute", true)));
+  EXPECT_EQ(r.exit_code, 2) << r.output();
+  EXPECT_NE(r.err.find("in collision (closest distance"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("): link \"l1\" and link \"l3\"; pairs that touch by design"), std::string::npos) << r.err;
   // Without l2's box, l1 and l3 are neighbours across a link without shapes.
   r = runCli("check " + mission([](json&) {}, armUrdf(false, "revolute", true)));
   EXPECT_EQ(r.exit_code, 2) << r.output();
