@@ -743,10 +743,11 @@ void validateMissionAgainstRobot(const Mission& m, const RobotModel& model) {
   };
   const auto joint = [&](const std::string& name, const std::string& pointer) {
     const std::optional<int> j = model.findJoint(name);
-    if (!j) failIfLocked(name, pointer);
-    if (!j)
+    if (!j) {
+      failIfLocked(name, pointer);
       r.fail(pointer, "no joint " + quote(name) + " in " + robot + " (" + suggestion(name, joints) +
                           "joints: " + joinNames(joints) + ")");
+    }
     return *j;
   };
   const auto link = [&](const std::string& name, const std::string& pointer) {

@@ -241,13 +241,13 @@ class Builder {
   // the joint's limits.
   Eigen::Isometry3d lockedMotion(const urdf::Joint& joint, double value) {
     const std::string place = options_.locked_joints_place + "/" + joint.name;
+    if (joint.type != urdf::Joint::REVOLUTE && joint.type != urdf::Joint::CONTINUOUS &&
+        joint.type != urdf::Joint::PRISMATIC)
+      throw InputError(options_.locked_joints_file, place, "only revolute, continuous and prismatic joints can be locked");
     const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
     if (!axis.allFinite() || axis.norm() < 1e-9)
       throw InputError(source_, "joint \"" + joint.name + "\" <axis>", "the joint axis is zero or not finite");
     const bool bounded = joint.type != urdf::Joint::CONTINUOUS && joint.limits;
-    if (joint.type != urdf::Joint::REVOLUTE && joint.type != urdf::Joint::CONTINUOUS &&
-        joint.type != urdf::Joint::PRISMATIC)
-      throw InputError(options_.locked_joints_file, place, "only revolute, continuous and prismatic joints can be locked");
     if (bounded && (value < joint.limits->lower || value > joint.limits->upper))
       throw InputError(options_.locked_joints_file, place,
                        shortNumber(value) + " is outside the URDF limits [" + shortNumber(joint.limits->lower) + ", " +
