@@ -1,4 +1,4 @@
-// CSV/JSON formatting of trajectories and the bound on their size.
+// CSV/JSON formatting of trajectories, the bound on their size and the warning for large ones.
 #include "trajectory/export.hpp"
 
 #include <cstdio>
@@ -83,6 +83,17 @@ void checkTrajectorySize(const std::string& mission_file, double duration_s, std
                        " rnsplan writes (~0.4 GB of CSV); set output.dt to at least " +
                        shortNumber(duration_s * columns / limits::kMaxOutputNumbers) +
                        " s or split the mission into shorter ones");
+}
+
+std::optional<std::string> largeOutputWarning(const Trajectory& trajectory, std::size_t bytes) {
+  if (bytes <= kLargeOutputBytes || trajectory.samples.empty()) return std::nullopt;
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "the outputs take %.0f MB (%zu samples over %.0f s at output.dt %g s); a larger output.dt (or "
+                "plan --dt) makes them smaller",
+                static_cast<double>(bytes) / (1 << 20), trajectory.samples.size(), trajectory.samples.back().t,
+                trajectory.dt);
+  return std::string(text);
 }
 
 }  // namespace rnsplan

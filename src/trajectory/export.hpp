@@ -3,8 +3,9 @@
 // so the same plan gives byte-identical files.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <cstddef>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "trajectory/trajectory.hpp"
@@ -20,5 +21,14 @@ std::string wheelsCsv(const WheelSchedule& wheels);
 // knob), the numbers and the sample period that would fit.
 void checkTrajectorySize(const std::string& mission_file, double duration_s, std::size_t samples,
                          std::size_t joints, double dt);
+
+// Output size above which a plan's files deserve a warning, bytes: a long motion at a fine
+// output.dt writes hundreds of MB that few tools read comfortably.
+inline constexpr std::size_t kLargeOutputBytes = std::size_t{50} << 20;
+
+// The warning for outputs of `bytes` in total sampling `trajectory`, naming the sample count,
+// the duration and the knobs that shrink them (output.dt, plan --dt); nullopt at or below
+// kLargeOutputBytes.
+std::optional<std::string> largeOutputWarning(const Trajectory& trajectory, std::size_t bytes);
 
 }  // namespace rnsplan
