@@ -8,14 +8,9 @@
 // F(lambda) = target is solved by Levenberg-Marquardt (damped minimum-norm Newton steps keep the
 // control small, i.e. the loops short). Why this method: the distribution is bracket-generating,
 // so the endpoint map has full rank at a generic non-zero control, and the Newton solve needs no
-// knowledge of the brackets beyond that. But where the brackets are weak (a light arm on a heavy
-// spacecraft) a gap across D needs loops of area ~ gap / sigma_b, radians in size, and Newton
-// from small loops stalls long before it grows them. So the first seed is the constant term
-// Pi Delta plus the loops of the first-order bracket expansion of the gap (bracketSeed); the
-// expansion is only first-order, so when that solve does not converge, or where the brackets
-// give no seed (compensators, wheel help), small deterministic pseudo-random harmonics follow,
-// also a generic control (never lambda = 0, a singular control: dF/dlambda there has rank
-// dim D only). The seed is a function of the endpoints alone, so a
+// knowledge of the brackets beyond that; a control of only the constant term PiDelta plus small
+// deterministic pseudo-random harmonics is such a generic seed (lambda = 0 is a singular control:
+// dF/dlambda there has rank dim D only). The seed is a function of the endpoints alone, so a
 // steer is a pure function of (from, to): the search may ask for the same connection twice, or in
 // reverse (a driftless path run backwards stays in the RNS), and gets the same path.
 //
@@ -59,12 +54,6 @@ class RnsSteering {
              std::uint64_t& work) const;
 
   const SteeringOptions& options() const { return options_; }
-
-  // Pure RNS (no compensators, no wheel share): sets the harmonics of lambda (columns 1..2H) to
-  // loops that move `from` by `across` (a displacement across the RNS) to first order in the
-  // brackets (rns_brackets.hpp); false where the brackets give none. steer() seeds with it.
-  bool bracketSeed(RnsScratch& s, const Eigen::VectorXd& from, const Eigen::VectorXd& across,
-                   Eigen::MatrixXd& lambda) const;
 
   // Endpoint of the control lambda from x0 on `steps` RK4 steps; with Z, also dF/dlambda
   // (n_a x n_a (2H+1)). With nodes, also the states and rates at the nodes.

@@ -80,7 +80,7 @@ TEST(RnsSteering, ConnectsAcrossTheDistributionWithoutTurningTheBase) {
       angularCoupling(model, s.ws, sys.fullFromDriven(s, path.nodes[k]));
       Eigen::VectorXd dq = Eigen::VectorXd::Zero(model.numJoints());
       for (int i = 0; i < sys.numDriven(); ++i) dq(sys.driven()[i]) = path.rates[k](i);
-      ASSERT_LT(baseAngularVelocity(s.ws, dq).norm(), 1e-11 * std::max(1.0, dq.norm()));
+      ASSERT_LT(baseAngularVelocity(s.ws, dq).norm(), 1e-12 * std::max(1.0, dq.norm()));
     }
     // ... and along the interpolated curve (RK4 nodes at <= 1 cm of point motion: ~1e-12 rad
     // expected; 1e-9 is 1000 times below the missions' 1e-6 tolerance).
@@ -101,43 +101,6 @@ TEST(RnsSteering, ConnectsAcrossTheDistributionWithoutTurningTheBase) {
     EXPECT_EQ(again.nodes[path.nodes.size() / 2], path.nodes[path.nodes.size() / 2]);
   }
   EXPECT_GE(solved, 8) << "of " << trials;
-}
-
-// The seed's loops move the configuration across the distribution by the requested gap to first
-// order: the across part of the endpoint error, relative to the gap, shrinks with the gap (as
-// sqrt(gap), the loops' third-order terms over their second-order area), on servicer7, whose
-// brackets are weak (sigma_b ~ 3e-4 rad/rad^2: the loops are large for a small gap).
-TEST(RnsSteering, BracketSeedMovesAcrossTheDistributionByTheGapToFirstOrder) {
-  const Mission mission = parseMissionFile(kSource + "/missions/servicer7-reach-handle.json");
-  const MissionScene scene = loadMissionScene(mission);
-  const RobotModel& model = *scene.model;
-  const RnsSystem sys = taskSystem(model, scene, false, scene.q_start);
-  RnsScratch s(model);
-  const RnsSteering steering(sys, SteeringOptions{});
-  const int na = sys.numDriven(), nb = 2 * steering.options().harmonics + 1;
-  const Eigen::VectorXd from = sys.statePart(scene.q_start).head(na);
-  Eigen::VectorXd along;
-  Eigen::MatrixXd Pi;
-  sys.drivenField(s, from, Eigen::VectorXd::Zero(na), along, &Pi);
-  const Eigen::MatrixXd across_projector = Eigen::MatrixXd::Identity(na, na) - Pi;
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  for (int trial = 0; trial < 3; ++trial) {
-    Eigen::VectorXd direction(na);
-    for (int i = 0; i < na; ++i) direction(i) = unit(rng);
-    direction = across_projector * direction;
-    direction.normalize();
-    std::vector<double> relative;
-    for (const double gap : {1e-7, 1e-9}) {
-      Eigen::MatrixXd lambda = Eigen::MatrixXd::Zero(na, nb);
-      ASSERT_TRUE(steering.bracketSeed(s, from, gap * direction, lambda));
-      EXPECT_GT(lambda.rightCols(nb - 1).norm(), 0.0);
-      const Eigen::VectorXd end = steering.integrate(s, from, lambda, 2000, nullptr, nullptr);
-      relative.push_back((across_projector * (end - from) - gap * direction).norm() / gap);
-    }
-    EXPECT_LT(relative[1], 0.1) << "trial " << trial;
-    EXPECT_LT(relative[1], 0.5 * relative[0]) << "trial " << trial;
-  }
 }
 
 TEST(RnsSteering, AssistFieldIsReactionlessForArmAndWheelsTogether) {
