@@ -99,7 +99,9 @@ if(RNSPLAN_BUILD_TESTS)
   add_dependencies(rnsplan_tests rnsplan)
   gtest_discover_tests(rnsplan_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        DISCOVERY_TIMEOUT 60)
-  add_test(NAME regress_missions COMMAND rnsplan regress ${PROJECT_SOURCE_DIR}/missions -j 2 -o ${CMAKE_BINARY_DIR}/regress-out WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # --time-limit: the work budgets, not the machine's speed (or a sanitizer's), end the searches.
+  add_test(NAME regress_missions COMMAND rnsplan regress ${PROJECT_SOURCE_DIR}/missions -j 2 --time-limit 3600
+                                         -o ${CMAKE_BINARY_DIR}/regress-out WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
   # No heap allocation in the dynamics hot path: its own executable, since it replaces malloc
   # for the whole process (which the sanitizers' allocator forbids: not built with them).

@@ -139,6 +139,18 @@ TEST_F(Regress, PassingMissionExitsZeroAndSaysPass) {
   EXPECT_NE(r.output().find("1 mission: 1 passed, 0 failed"), std::string::npos) << r.output();
 }
 
+// --time-limit reaches every child plan: the same mission passes with a cap the plan accepts and
+// fails with one that `plan --time-limit` refuses (below its 1 ms minimum).
+TEST_F(Regress, TimeLimitIsPassedToEveryPlan) {
+  const fs::path path = writeMission("capped.json", "capped", json{{"solved", true}});
+  const CliRun lifted = regress(path.string() + " --time-limit 600", "out1");
+  ASSERT_EQ(lifted.exit_code, 0) << lifted.output();
+  EXPECT_EQ(verdicts(lifted.out)["capped"], "PASS") << lifted.out;
+  const CliRun refused = regress(path.string() + " --time-limit 1e-6", "out2");
+  EXPECT_EQ(refused.exit_code, 1) << refused.output();
+  EXPECT_EQ(verdicts(refused.out)["capped"].rfind("FAIL invalid", 0), 0u) << refused.out;
+}
+
 TEST_F(Regress, UnmeetableExpectationFailsAndIsNamed) {
   writeMission("suite/reach.json", "reach-too-close", json{{"solved", true}, {"clearance_m_min", 100}});
   const CliRun r = regress((dir_ / "suite").string());

@@ -63,6 +63,7 @@ struct RegressCliOptions {
   unsigned bench = 0;
   std::string bench_json;
   std::string out_dir;
+  std::optional<double> time_limit;  // --time-limit for every child
 };
 
 // ---- finding the missions ------------------------------------------------------------------
@@ -173,6 +174,7 @@ struct Run {
   std::size_t mission = 0;             // index into the mission list
   std::optional<std::uint32_t> seed;   // --seed for the child; absent: the mission's own
   fs::path dir;                        // the child's -o DIR
+  std::optional<double> time_limit;    // --time-limit for the child; absent: the mission's own
 };
 
 struct RunResult {
@@ -235,7 +237,7 @@ RunResult resultOf(int status, const std::string& err, const fs::path& dir) {
   return r;
 }
 
-// Runs `rnsplan plan MISSION -o DIR --quiet [--seed S]` for every run, at most `parallel` at
+// Runs `rnsplan plan MISSION -o DIR --quiet [--seed S] [--time-limit T]` for every run, at most `parallel` at
 // once, until all are done or a termination signal, which is forwarded to the running children
 // (runs not started stay NotRun). on_done is called in the order the runs finish.
 std::vector<RunResult> runAll(const std::vector<MissionFile>& missions, const std::vector<Run>& runs, unsigned parallel,
@@ -260,6 +262,11 @@ std::vector<RunResult> runAll(const std::vector<MissionFile>& missions, const st
       if (mission.front() == '-') mission = "./" + mission;  // not an option to the child
       std::vector<std::string> args{"rnsplan", "plan", mission, "-o", run.dir.string(), "--quiet"};
       if (run.seed) args.insert(args.end(), {"--seed", std::to_string(*run.seed)});
+      if (run.time_limit) {
+        char limit[32];
+        std::snprintf(limit, sizeof limit, "%.17g", *run.time_limit);
+        args.insert(args.end(), {"--time-limit", limit});
+      }
       std::vector<char*> argv;
       for (std::string& a : args) argv.push_back(a.data());
       argv.push_back(nullptr);
@@ -702,9 +709,9 @@ int runRegress(const RegressCliOptions& opt) {
   for (std::size_t i = 0; i < missions.size(); ++i) {
     if (!missions[i].mission) continue;
     const fs::path dir = out_dir / missions[i].key;
-    if (!bench) runs.push_back(Run{i, std::nullopt, dir});
+    if (!bench) runs.push_back(Run{i, std::nullopt, dir, opt.time_limit});
     for (unsigned seed = 1; seed <= opt.bench; ++seed)
-      runs.push_back(Run{i, seed, dir / ("seed-" + std::to_string(seed))});
+      runs.push_back(Run{i, seed, dir / ("seed-" + std::to_string(seed)), opt.time_limit});
   }
 
   const bool progress = ::isatty(STDERR_FILENO) || runs.size() > kQuietRunCount;
@@ -780,6 +787,11 @@ void setupRegress(CLI::App& app, int& exit_code) {
                     ->check(CLI::PositiveNumber);
   sub->add_option("--bench-json", opt->bench_json, "with --bench: also write the figures as JSON to FILE")->needs(bench);
   junit->excludes(bench);
+  sub->add_option("--time-limit", opt->time_limit,
+                  "safety cap per task in seconds for every plan, overrides the missions' planner.time_limit_s "
+                  "(a large cap lets only the work budgets end searches, so results do not depend on the "
+                  "machine's speed)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("-o,--output", opt->out_dir,
                   "keep every plan's outputs in DIR/<mission>/ (default: a temporary folder under out/regress/, "
                   "removed when all pass)");
