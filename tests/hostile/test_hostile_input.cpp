@@ -102,8 +102,8 @@ class Hostile : public ::testing::Test {
   }
 
   // `plan ARGS -o <out>` refused with exit 2 whose first line starts with `first`, and no file in
-  // <out>; peak memory below kPeakMemoryKb.
-  void expectRefusedPlan(const std::string& args, const std::string& first) const {
+  // <out>; peak memory below kPeakMemoryKb. Returns the run.
+  CliRun expectRefusedPlan(const std::string& args, const std::string& first) const {
     const fs::path out = dir_.path() / "out";
     const CliRun r = runCli("plan " + args + " -o " + out.string() + " --quiet");
     EXPECT_EQ(r.exit_code, 2) << r.output();
@@ -111,6 +111,7 @@ class Hostile : public ::testing::Test {
     EXPECT_LT(r.peak_rss_kb, kPeakMemoryKb);
     std::error_code ec;
     EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out, ec)) << "plan left files in " << out;
+    return r;
   }
 
   // `ARGS` (check, inspect, simulate: they write no files) refused with exit 2, first line `first`.
@@ -246,11 +247,10 @@ TEST_F(Hostile, LimitsAtTheirBoundsAreAccepted) {
 }
 
 TEST_F(Hostile, TrajectoryTooLargeToWriteIsRefusedBeforeItsSamples) {
-  // A thousandth of the joint speeds at 1 kHz: 5.5e6 samples (1.2 GB before the bound).
-  const std::string path = mission(json::array({{{"op", "replace"}, {"path", "/limits/joint_velocity_scale"}, {"value", 1e-3}},
+  // A 500th of the joint speeds at 1 kHz: 2.8e6 samples of 14 numbers (0.6 GB before the bound).
+  const std::string path = mission(json::array({{{"op", "replace"}, {"path", "/limits/joint_velocity_scale"}, {"value", 2e-3}},
                                                 {{"op", "replace"}, {"path", "/output/dt"}, {"value", 1e-3}}}));
-  expectRefusedPlan(path, "error: " + path + ": /output/dt: the plan lasts ");
-  const CliRun r = runCli("plan " + path + " -o " + (dir_.path() / "out").string() + " --quiet");
+  const CliRun r = expectRefusedPlan(path, "error: " + path + ": /output/dt: the plan lasts ");
   EXPECT_NE(r.err.find("numbers, more than the 2e+07 rnsplan writes (~0.4 GB of CSV); set output.dt to at least "),
             std::string::npos)
       << r.err;
