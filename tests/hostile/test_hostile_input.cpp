@@ -36,8 +36,16 @@ using test::CliRun;
 using test::runCli;
 
 const std::string kSource = RNSPLAN_SOURCE_DIR;
-// Peak memory of one refused run (getrusage of the child): far above what validation needs.
+// Peak memory of one refused run (getrusage of the child): far above what validation needs
+// (the too-large trajectory peaks at 20 MB in Release). AddressSanitizer adds its shadow memory
+// and a quarantine of freed blocks (up to 256 MB by default), which grow with the run's length:
+// 634 MB were measured for a 20-minute run, so its builds allow 2 GB, still far below the
+// gigabytes of a runaway.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr long kPeakMemoryKb = 2048 * 1024;
+#else
 constexpr long kPeakMemoryKb = 500 * 1024;
+#endif
 
 // The message of the InputError that `f` throws, or "no InputError".
 template <typename F>
