@@ -109,10 +109,10 @@ TEST(Topp, EffortLimitsBindAndTheTorquesStayWithinThem) {
   EXPECT_GT(slow.duration(), 1.2 * free.duration());
   const double peak = peakEffortFraction(*model, slow, lim.effort);
   // The rows hold at five points per interval (ends, quarters, midpoint); between them the torque of
-  // the 0.01-long Hermite interval departs from its quadratic fit by O(ds^3): observed below
-  // 1 + 1e-4; the greedy forward pass makes some limit active on every interval, so the peak
+  // the 0.01-long Hermite interval departs from its quadratic fit by O(ds^3): observed
+  // 1 + 2e-6; the greedy forward pass makes some limit active on every interval, so the peak
   // reaches the limit.
-  EXPECT_LE(peak, 1.0 + 1e-3);
+  EXPECT_LE(peak, 1.0 + 1e-4);
   EXPECT_GE(peak, 0.99);
   // The geometric path is the one given, node for node.
   for (std::size_t k = 0; k < path.q.size(); ++k) EXPECT_EQ(slow.path.q[k], path.q[k]);
