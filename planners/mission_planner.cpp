@@ -51,6 +51,9 @@ constexpr double kMeasureStep = 0.01;
 // Halvings of a sample interval at most when its clearance bound falls below the padding
 // (2^6 = 64 checks per interval at worst, in the few intervals that come that close).
 constexpr int kClearanceHalvings = 6;
+// Uniform slowdowns by half at most of a task whose samples' interpolation leaves its
+// reactionless path (the fourth is 16 times slower, its cubic's departure 256 times smaller or more).
+constexpr int kSlowdowns = 4;
 // Allowance of the limit checks on the written samples, as `simulate` allows the CSV's
 // 12-digit rounding (planners/trajectory_simulation.cpp).
 constexpr double kLimitSlack = 1e-9;
@@ -130,6 +133,7 @@ struct TimedTaskPiece {
   TimedPiece timed;
   double start = 0.0;                // global time of the piece's first node
   const RnsSystem* system = nullptr; // the joint roles it was planned with
+  std::size_t task = 0;              // index of the mission task it belongs to
 };
 
 // Re-integrates a found path exactly as the planner propagated it, with attitude drift
@@ -390,6 +394,197 @@ void checkGoalsReachable(const Mission& mission, const MissionScene& scene) {
   }
 }
 
+// Samples the timed pieces at output.dt and verifies them, task by task, as `simulate` reading
+// them would (fills the samples, the measurements and the tasks' verdicts of plan). Returns the
+// tasks that fail because the cubic interpolation between their samples leaves the reactionless
+// path by more than the attitude tolerance, the one failure a slower timing of the same path
+// removes (slowdowns: how often each task has been slowed by half).
+std::vector<std::size_t> sampleAndVerify(const Mission& mission, const MissionScene& scene,
+                                         const std::vector<TimedTaskPiece>& timed,
+                                         const std::vector<std::unique_ptr<TaskGoal>>& goals,
+                                         const Eigen::Quaterniond& held, const std::vector<int>& slowdowns,
+                                         MissionPlan& plan) {
+  // Uniform samples over all pieces; the driven rates projected onto their reactionless
+  // subspace and the compensators' rates recomputed from them, so the written velocities are
+  // reactionless to rounding.
+  const RobotModel& model = *scene.model;
+  const int n = model.numJoints();
+  const double padding = mission.robot.padding_m;
+  const double clock = timed.empty() ? 0.0 : timed.back().start + timed.back().timed.duration();
+  CollisionWorkspace cws(*scene.world);
+  std::vector<std::size_t> slow;
+  const double dt = mission.output.dt;
+  const std::size_t N = static_cast<std::size_t>(std::ceil(clock / dt - 1e-9));
+  checkTrajectorySize(mission.source, clock, N + 1, static_cast<std::size_t>(n), dt);  // before the samples take memory
+  RnsScratch scratch(model);
+  Workspace& ws = scratch.ws;
+  std::size_t piece = 0;
+  for (std::size_t i = 0; i <= N; ++i) {
+    TrajectorySample s;
+    s.t = static_cast<double>(i) * dt;
+    while (piece + 1 < timed.size() && s.t >= timed[piece + 1].start) ++piece;
+    if (timed.empty()) {
+      s.q = scene.q_start;
+      s.dq = Eigen::VectorXd::Zero(n);
+    } else {
+      const TimedTaskPiece& tp = timed[piece];
+      tp.timed.evaluate(s.t - tp.start, s.q, s.dq);
+      tp.system->couplingMaps(scratch, s.q);
+      const Eigen::VectorXd dq_a = scratch.P * tp.system->statePart(s.dq).head(tp.system->numDriven());
+      s.dq = tp.system->fullRates(tp.system->stateRates(scratch, dq_a));
+    }
+    plan.trajectory.samples.push_back(std::move(s));
+  }
+
+  // The plan's own attitude integration over the written samples (C1 Hermite in time between
+  // samples, RK4 steps of at most kMeasureStep, the error taken after every step, so a coarse
+  // output.dt shows what happens between samples), then the base position from the fixed CoM,
+  // and the clearance of every sample.
+  const std::vector<TrajectorySample>& S = plan.trajectory.samples;
+  const int substeps = std::max(1, static_cast<int>(std::ceil(dt / kMeasureStep - 1e-9)));
+  Eigen::Quaterniond att = held;
+  plan.clearance_m_min = INFINITY;
+  std::vector<double> sample_clearance(plan.trajectory.samples.size());
+  std::vector<double> interval_attitude_error(plan.trajectory.samples.size(), 0.0);  // over (t_i-1, t_i]
+  for (std::size_t i = 0; i < plan.trajectory.samples.size(); ++i) {
+    TrajectorySample& s = plan.trajectory.samples[i];
+    if (i > 0) {
+      const TrajectorySample& p = plan.trajectory.samples[i - 1];
+      PathPiece interval;
+      interval.ds = dt;
+      interval.q = {p.q, s.q};
+      interval.tangent = {p.dq, s.dq};
+      const double h = dt / substeps;
+      for (int k = 0; k < substeps; ++k) {
+        att = integrateBaseAttitude(
+            model, ws, [&](double x, Eigen::VectorXd& qs, Eigen::VectorXd& dqs) { qs = interval.at(x), dqs = interval.slope(x); },
+            k * h, (k + 1) * h, 1, att);
+        interval_attitude_error[i] = std::max(interval_attitude_error[i], rotationAngle(held, att));
+      }
+    }
+    s.q_IB = att;
+    forwardKinematics(model, ws, s.q);
+    compositeInertias(model, ws);
+    s.p_IB = basePositionForCom(ws, att.toRotationMatrix(), scene.r_IG);
+    Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
+    X_IB.linear() = att.toRotationMatrix();
+    X_IB.translation() = s.p_IB;
+    ClearanceResult cr;
+    sample_clearance[i] = clearance(*scene.world, cws, X_IB, s.q, ClearanceRequest{}, cr);
+    plan.clearance_m_min = std::min(plan.clearance_m_min, sample_clearance[i]);
+    plan.attitude_error_rad_max = std::max(plan.attitude_error_rad_max, interval_attitude_error[i]);
+  }
+
+  // Clearance over the sample interval (t_i-1, t_i]: the distance of two bodies changes no
+  // faster than the points of the robot move, at most pointSpeedBound (RnsSystem; the same for
+  // every task's system: wheels, which spin in place, count 0) of the largest joint rates of the
+  // interval's cubic, so between two checks c_a, c_b a displacement bound d leaves at least
+  // (c_a + c_b - d) / 2. Where that is below the padding the interval is halved, with a check at
+  // the new point, up to kClearanceHalvings times; the lower bound is returned.
+  const auto intervalClearance = [&](std::size_t i) {
+    if (timed.empty() || !std::isfinite(sample_clearance[i])) return sample_clearance[i];
+    const RnsSystem& sys = *timed.front().system;
+    const PathPiece cubic = sampleInterval(S, i);
+    const Eigen::Quaterniond att_mid = S[i - 1].q_IB.slerp(0.5, S[i].q_IB);
+    std::function<double(double, double, double, double, int)> bound = [&](double u0, double u1, double c0, double c1,
+                                                                            int halvings) {
+      const double h = cubic.ds;
+      const Eigen::VectorXd rate = maxAbsQuadratic(cubic.slope(u0 * h), cubic.slope(0.5 * (u0 + u1) * h), cubic.slope(u1 * h));
+      const double d = sys.pointSpeedBound(sys.statePart(rate)) * (u1 - u0) * h;
+      const double low = std::min({c0, c1, 0.5 * (c0 + c1 - d)});
+      if (low >= padding || halvings == 0) return low;
+      const double um = 0.5 * (u0 + u1);
+      const Eigen::VectorXd qm = cubic.at(um * h);
+      forwardKinematics(model, ws, qm);
+      compositeInertias(model, ws);
+      Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
+      X_IB.linear() = att_mid.toRotationMatrix();
+      X_IB.translation() = basePositionForCom(ws, X_IB.linear(), scene.r_IG);
+      ClearanceResult cr;
+      const double cm = clearance(*scene.world, cws, X_IB, qm, ClearanceRequest{}, cr);
+      return std::min(bound(u0, um, c0, cm, halvings - 1), bound(um, u1, cm, c1, halvings - 1));
+    };
+    return bound(0.0, 1.0, sample_clearance[i - 1], sample_clearance[i], kClearanceHalvings);
+  };
+
+  // Verification of the written samples, task by task: "solved" is what `simulate` reading
+  // them would say. The goal at the task's end (the samples' cubic interpolant there), the
+  // attitude tolerance, clearance >= padding at the samples and between them, every limit.
+  const double tolerance = mission.reaction.attitude_tolerance_rad;
+  SampleLimitSpec spec;
+  spec.is_wheel.assign(n, false);
+  for (int j : scene.wheels) spec.is_wheel[j] = true;
+  spec.velocity_scale = mission.limits.joint_velocity_scale;
+  spec.acceleration = mission.limits.joint_acceleration_rad_s2;
+  spec.jerk = mission.limits.joint_jerk_rad_s3;
+  SampleLimits all_limits;
+  for (std::size_t t = 0; t < plan.tasks.size(); ++t) {
+    TaskReport& r = plan.tasks[t];
+    plan.trajectory.tasks.push_back(TaskSpan{r.name, r.start_s, r.end_s});
+    r.clearance_m = INFINITY;
+    double clearance_bound = INFINITY;
+    const bool last = t + 1 == plan.tasks.size();  // the samples after the end (rest) count for it
+    std::size_t first = S.size(), end = 0;  // the task's samples: first .. end
+    for (std::size_t i = 0; i < S.size(); ++i) {
+      const double ts = S[i].t;
+      if (ts >= r.start_s - 1e-12 && ts <= r.end_s + dt) {
+        r.clearance_m = std::min(r.clearance_m, sample_clearance[i]);
+        first = std::min(first, i), end = i;
+      }
+      // The interval (t_i-1, t_i] belongs to the task that holds its midpoint.
+      const double mid = ts - 0.5 * dt;
+      if (i > 0 && mid >= r.start_s && (mid < r.end_s || last)) {
+        r.attitude_error_rad = std::max(r.attitude_error_rad, interval_attitude_error[i]);
+        clearance_bound = std::min(clearance_bound, intervalClearance(i));
+        first = std::min(first, i - 1), end = std::max(end, i);
+      }
+    }
+    if (!r.solved) continue;
+    const auto fail = [&](std::string reason) {
+      r.solved = false;
+      plan.solved = false;
+      r.reason = "the written samples " + std::move(reason);
+    };
+    const SampleLimits limits_here = measureSampleLimits(model, ws, spec, S, first, end);
+    all_limits.merge(limits_here);
+    const Eigen::VectorXd q_end = sampledPosition(S, r.end_s);
+    r.goal_errors = goals[t]->errors(ws, q_end);
+    const LimitPeak* exceeded = nullptr;
+    std::string what;
+    for (const auto& [peak, name] : {std::pair{&limits_here.velocity_fraction, "velocity"},
+                                     std::pair{&limits_here.acceleration_fraction, "acceleration"},
+                                     std::pair{&limits_here.effort_fraction, "effort"}})
+      if (!exceeded && peak->value > 1.0 + kLimitSlack) exceeded = peak, what = name;
+    // The written samples are the product: where their interpolation leaves the null space by
+    // more than the tolerance (a coarse output.dt), the task is not solved.
+    if (r.attitude_error_rad > tolerance) {
+      slow.push_back(t);
+      fail("turn the base by " + shortNumber(r.attitude_error_rad) + " rad, more than reaction.attitude_tolerance_rad " +
+           shortNumber(tolerance) + ": the cubic interpolation between samples " + shortNumber(dt) +
+           " s apart departs from the reactionless path" +
+           (slowdowns[t] ? " even timed " + std::to_string(1 << slowdowns[t]) + " times slower than the limits allow" : "") +
+           "; use a smaller output.dt");
+    } else if (!goals[t]->satisfied(r.goal_errors))
+      fail("miss the goal at the task's end (" + goalErrorText(r.goal_errors) + ")");
+    else if (clearance_bound < padding)
+      fail("come closer than robot.padding_m " + shortNumber(padding) + " m to an obstacle or another link (" +
+           shortNumber(clearance_bound) + " m at or between samples)");
+    else if (limits_here.position_excess.value > kLimitSlack)
+      fail("leave the URDF limits of joint \"" + model.jointName(limits_here.position_excess.joint) + "\" by " +
+           shortNumber(limits_here.position_excess.value));
+    else if (exceeded)
+      fail("exceed the " + what + " limit of joint \"" + model.jointName(exceeded->joint) + "\" (" +
+           shortNumber(exceeded->value) + " of it)");
+    plan.task_position_error_m_max = std::max(plan.task_position_error_m_max, r.goal_errors.position_m);
+    plan.task_orientation_error_rad_max = std::max(plan.task_orientation_error_rad_max, r.goal_errors.orientation_rad);
+    plan.task_joint_error_rad_max = std::max(plan.task_joint_error_rad_max, r.goal_errors.joint_rad);
+  }
+  plan.limit_fractions = all_limits;
+  plan.wheel_speed_fraction_max = all_limits.wheel_speed_fraction.value;
+  plan.wheel_torque_fraction_max = all_limits.wheel_torque_fraction.value;
+  return slow;
+}
+
 MissionPlan planMission(const Mission& mission, const MissionScene& scene, const PlanOptions& options) {
   const RobotModel& model = *scene.model;
   const int n = model.numJoints();
@@ -527,6 +722,7 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
           tp.timed = timeParametrize(std::move(piece), limits, model, timing_ws);
           tp.start = clock;
           tp.system = sys.get();
+          tp.task = t;
           clock += tp.timed.duration();
           q = tp.timed.path.q.back();
           timed.push_back(std::move(tp));
@@ -559,176 +755,47 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
     plan.tasks.push_back(report);
   }
 
-  // Uniform samples over all pieces; the driven rates projected onto their reactionless
-  // subspace and the compensators' rates recomputed from them, so the written velocities are
-  // reactionless to rounding.
-  const double dt = mission.output.dt;
-  const std::size_t N = static_cast<std::size_t>(std::ceil(clock / dt - 1e-9));
-  checkTrajectorySize(mission.source, clock, N + 1, static_cast<std::size_t>(n), dt);  // before the samples take memory
-  RnsScratch scratch(model);
-  Workspace& ws = scratch.ws;
-  std::size_t piece = 0;
-  for (std::size_t i = 0; i <= N; ++i) {
-    TrajectorySample s;
-    s.t = static_cast<double>(i) * dt;
-    while (piece + 1 < timed.size() && s.t >= timed[piece + 1].start) ++piece;
-    if (timed.empty()) {
-      s.q = scene.q_start;
-      s.dq = Eigen::VectorXd::Zero(n);
-    } else {
-      const TimedTaskPiece& tp = timed[piece];
-      tp.timed.evaluate(s.t - tp.start, s.q, s.dq);
-      tp.system->couplingMaps(scratch, s.q);
-      const Eigen::VectorXd dq_a = scratch.P * tp.system->statePart(s.dq).head(tp.system->numDriven());
-      s.dq = tp.system->fullRates(tp.system->stateRates(scratch, dq_a));
+  // Sampling and verification. A task that fails only because its samples are too far apart
+  // along the path for their interpolation to stay reactionless is timed again at half the
+  // speed (velocity / 2, acceleration / 4, jerk / 8 of each limit: the same path, slowed
+  // uniformly), at most kSlowdowns times and while the samples stay within the output bound:
+  // the cubic's departure from the path falls at least with the square of the path length
+  // between samples.
+  MissionPlan planned = plan;
+  std::vector<int> slowdowns(mission.tasks.size(), 0);
+  for (;;) {
+    plan = planned;
+    std::vector<std::size_t> slow = sampleAndVerify(mission, scene, timed, goals, held, slowdowns, plan);
+    slow.erase(std::remove_if(slow.begin(), slow.end(), [&](std::size_t t) { return slowdowns[t] >= kSlowdowns; }),
+               slow.end());
+    if (slow.empty()) break;
+    std::vector<TimedTaskPiece> slower = timed;
+    for (std::size_t t : slow) ++slowdowns[t];
+    for (TimedTaskPiece& tp : slower) {
+      if (std::find(slow.begin(), slow.end(), tp.task) == slow.end()) continue;
+      const double f = std::ldexp(1.0, -slowdowns[tp.task]);
+      TimingLimits slowed = limits;
+      slowed.velocity *= f;
+      slowed.acceleration *= f * f;
+      slowed.jerk *= f * f * f;
+      tp.timed = timeParametrize(std::move(tp.timed.path), slowed, model, timing_ws);
     }
-    plan.trajectory.samples.push_back(std::move(s));
+    double clock_slower = 0.0;
+    std::size_t k = 0;
+    std::vector<TaskReport> tasks = planned.tasks;
+    for (std::size_t t = 0; t < tasks.size(); ++t) {
+      tasks[t].start_s = clock_slower;
+      for (; k < slower.size() && slower[k].task == t; ++k) slower[k].start = clock_slower, clock_slower += slower[k].timed.duration();
+      tasks[t].end_s = clock_slower;
+      tasks[t].duration_s = clock_slower - tasks[t].start_s;
+    }
+    const auto samples = static_cast<std::size_t>(std::ceil(clock_slower / mission.output.dt - 1e-9)) + 1;
+    if (!trajectoryFits(samples, static_cast<std::size_t>(n))) break;  // keep this verdict
+    timed = std::move(slower);
+    planned.tasks = std::move(tasks);
   }
 
-  // The plan's own attitude integration over the written samples (C1 Hermite in time between
-  // samples, RK4 steps of at most kMeasureStep, the error taken after every step, so a coarse
-  // output.dt shows what happens between samples), then the base position from the fixed CoM,
-  // and the clearance of every sample.
   const std::vector<TrajectorySample>& S = plan.trajectory.samples;
-  const int substeps = std::max(1, static_cast<int>(std::ceil(dt / kMeasureStep - 1e-9)));
-  Eigen::Quaterniond att = held;
-  plan.clearance_m_min = INFINITY;
-  std::vector<double> sample_clearance(plan.trajectory.samples.size());
-  std::vector<double> interval_attitude_error(plan.trajectory.samples.size(), 0.0);  // over (t_i-1, t_i]
-  for (std::size_t i = 0; i < plan.trajectory.samples.size(); ++i) {
-    TrajectorySample& s = plan.trajectory.samples[i];
-    if (i > 0) {
-      const TrajectorySample& p = plan.trajectory.samples[i - 1];
-      PathPiece interval;
-      interval.ds = dt;
-      interval.q = {p.q, s.q};
-      interval.tangent = {p.dq, s.dq};
-      const double h = dt / substeps;
-      for (int k = 0; k < substeps; ++k) {
-        att = integrateBaseAttitude(
-            model, ws, [&](double x, Eigen::VectorXd& qs, Eigen::VectorXd& dqs) { qs = interval.at(x), dqs = interval.slope(x); },
-            k * h, (k + 1) * h, 1, att);
-        interval_attitude_error[i] = std::max(interval_attitude_error[i], rotationAngle(held, att));
-      }
-    }
-    s.q_IB = att;
-    forwardKinematics(model, ws, s.q);
-    compositeInertias(model, ws);
-    s.p_IB = basePositionForCom(ws, att.toRotationMatrix(), scene.r_IG);
-    Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
-    X_IB.linear() = att.toRotationMatrix();
-    X_IB.translation() = s.p_IB;
-    ClearanceResult cr;
-    sample_clearance[i] = clearance(*scene.world, cws, X_IB, s.q, ClearanceRequest{}, cr);
-    plan.clearance_m_min = std::min(plan.clearance_m_min, sample_clearance[i]);
-    plan.attitude_error_rad_max = std::max(plan.attitude_error_rad_max, interval_attitude_error[i]);
-  }
-
-  // Clearance over the sample interval (t_i-1, t_i]: the distance of two bodies changes no
-  // faster than the points of the robot move, at most pointSpeedBound (RnsSystem; the same for
-  // every task's system: wheels, which spin in place, count 0) of the largest joint rates of the
-  // interval's cubic, so between two checks c_a, c_b a displacement bound d leaves at least
-  // (c_a + c_b - d) / 2. Where that is below the padding the interval is halved, with a check at
-  // the new point, up to kClearanceHalvings times; the lower bound is returned.
-  const auto intervalClearance = [&](std::size_t i) {
-    if (systems.empty() || !std::isfinite(sample_clearance[i])) return sample_clearance[i];
-    const RnsSystem& sys = *systems.front();
-    const PathPiece cubic = sampleInterval(S, i);
-    const Eigen::Quaterniond att_mid = S[i - 1].q_IB.slerp(0.5, S[i].q_IB);
-    std::function<double(double, double, double, double, int)> bound = [&](double u0, double u1, double c0, double c1,
-                                                                            int halvings) {
-      const double h = cubic.ds;
-      const Eigen::VectorXd rate = maxAbsQuadratic(cubic.slope(u0 * h), cubic.slope(0.5 * (u0 + u1) * h), cubic.slope(u1 * h));
-      const double d = sys.pointSpeedBound(sys.statePart(rate)) * (u1 - u0) * h;
-      const double low = std::min({c0, c1, 0.5 * (c0 + c1 - d)});
-      if (low >= padding || halvings == 0) return low;
-      const double um = 0.5 * (u0 + u1);
-      const Eigen::VectorXd qm = cubic.at(um * h);
-      forwardKinematics(model, ws, qm);
-      compositeInertias(model, ws);
-      Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
-      X_IB.linear() = att_mid.toRotationMatrix();
-      X_IB.translation() = basePositionForCom(ws, X_IB.linear(), scene.r_IG);
-      ClearanceResult cr;
-      const double cm = clearance(*scene.world, cws, X_IB, qm, ClearanceRequest{}, cr);
-      return std::min(bound(u0, um, c0, cm, halvings - 1), bound(um, u1, cm, c1, halvings - 1));
-    };
-    return bound(0.0, 1.0, sample_clearance[i - 1], sample_clearance[i], kClearanceHalvings);
-  };
-
-  // Verification of the written samples, task by task: "solved" is what `simulate` reading
-  // them would say. The goal at the task's end (the samples' cubic interpolant there), the
-  // attitude tolerance, clearance >= padding at the samples and between them, every limit.
-  const double tolerance = mission.reaction.attitude_tolerance_rad;
-  SampleLimitSpec spec;
-  spec.is_wheel.assign(n, false);
-  for (int j : scene.wheels) spec.is_wheel[j] = true;
-  spec.velocity_scale = mission.limits.joint_velocity_scale;
-  spec.acceleration = mission.limits.joint_acceleration_rad_s2;
-  spec.jerk = mission.limits.joint_jerk_rad_s3;
-  SampleLimits all_limits;
-  for (std::size_t t = 0; t < plan.tasks.size(); ++t) {
-    TaskReport& r = plan.tasks[t];
-    plan.trajectory.tasks.push_back(TaskSpan{r.name, r.start_s, r.end_s});
-    r.clearance_m = INFINITY;
-    double clearance_bound = INFINITY;
-    const bool last = t + 1 == plan.tasks.size();  // the samples after the end (rest) count for it
-    std::size_t first = S.size(), end = 0;  // the task's samples: first .. end
-    for (std::size_t i = 0; i < S.size(); ++i) {
-      const double ts = S[i].t;
-      if (ts >= r.start_s - 1e-12 && ts <= r.end_s + dt) {
-        r.clearance_m = std::min(r.clearance_m, sample_clearance[i]);
-        first = std::min(first, i), end = i;
-      }
-      // The interval (t_i-1, t_i] belongs to the task that holds its midpoint.
-      const double mid = ts - 0.5 * dt;
-      if (i > 0 && mid >= r.start_s && (mid < r.end_s || last)) {
-        r.attitude_error_rad = std::max(r.attitude_error_rad, interval_attitude_error[i]);
-        clearance_bound = std::min(clearance_bound, intervalClearance(i));
-        first = std::min(first, i - 1), end = std::max(end, i);
-      }
-    }
-    if (!r.solved) continue;
-    const auto fail = [&](std::string reason) {
-      r.solved = false;
-      plan.solved = false;
-      r.reason = "the written samples " + std::move(reason);
-    };
-    const SampleLimits limits_here = measureSampleLimits(model, ws, spec, S, first, end);
-    all_limits.merge(limits_here);
-    const Eigen::VectorXd q_end = sampledPosition(S, r.end_s);
-    r.goal_errors = goals[t]->errors(ws, q_end);
-    const LimitPeak* exceeded = nullptr;
-    std::string what;
-    for (const auto& [peak, name] : {std::pair{&limits_here.velocity_fraction, "velocity"},
-                                     std::pair{&limits_here.acceleration_fraction, "acceleration"},
-                                     std::pair{&limits_here.effort_fraction, "effort"}})
-      if (!exceeded && peak->value > 1.0 + kLimitSlack) exceeded = peak, what = name;
-    // The written samples are the product: where their interpolation leaves the null space by
-    // more than the tolerance (a coarse output.dt), the task is not solved.
-    if (r.attitude_error_rad > tolerance)
-      fail("' attitude error " + shortNumber(r.attitude_error_rad) + " rad exceeds reaction.attitude_tolerance_rad " +
-           shortNumber(tolerance) + ": the cubic interpolation between samples " + shortNumber(dt) +
-           " s apart departs from the reactionless path; use a smaller output.dt");
-    else if (!goals[t]->satisfied(r.goal_errors))
-      fail("miss the goal at the task's end (" + goalErrorText(r.goal_errors) + ")");
-    else if (clearance_bound < padding)
-      fail("come closer than robot.padding_m " + shortNumber(padding) + " m to an obstacle or another link (" +
-           shortNumber(clearance_bound) + " m at or between samples)");
-    else if (limits_here.position_excess.value > kLimitSlack)
-      fail("leave the URDF limits of joint \"" + model.jointName(limits_here.position_excess.joint) + "\" by " +
-           shortNumber(limits_here.position_excess.value));
-    else if (exceeded)
-      fail("exceed the " + what + " limit of joint \"" + model.jointName(exceeded->joint) + "\" (" +
-           shortNumber(exceeded->value) + " of it)");
-    plan.task_position_error_m_max = std::max(plan.task_position_error_m_max, r.goal_errors.position_m);
-    plan.task_orientation_error_rad_max = std::max(plan.task_orientation_error_rad_max, r.goal_errors.orientation_rad);
-    plan.task_joint_error_rad_max = std::max(plan.task_joint_error_rad_max, r.goal_errors.joint_rad);
-  }
-  plan.limit_fractions = all_limits;
-  plan.wheel_speed_fraction_max = all_limits.wheel_speed_fraction.value;
-  plan.wheel_torque_fraction_max = all_limits.wheel_torque_fraction.value;
-
   if (!scene.wheels.empty()) {
     WheelSchedule w;
     for (int j : scene.wheels) w.wheels.push_back(model.jointName(j));

@@ -400,17 +400,41 @@ TEST(PlanCli, BlockedGoalFailsWithAReasonAndExitOne) {
   EXPECT_FALSE(std::filesystem::exists(out + "/trajectory.csv"));  // no trajectory for an unsolved mission
 }
 
-TEST(PlanCli, SamplesTooCoarseToHoldTheAttitudeAreNotASolution) {
-  // output.dt = 2 s: the cubic interpolation between samples leaves the null space by far more
-  // than the 1e-6 rad tolerance (1e-5 .. 1e-4 rad), although the planned path holds it.
-  const std::string path = writeMission("servicer7-reach-handle", [](nlohmann::json& m) { m["output"]["dt"] = 2.0; });
-  const std::string out = tempDir("coarse_dt");
-  EXPECT_EQ(runCli("plan " + path + " -o " + out + " --quiet --time-limit 600"), 1);
-  const nlohmann::json report = nlohmann::json::parse(slurp(out + "/report.json"));
-  EXPECT_FALSE(report["solved"].get<bool>());
-  EXPECT_GT(report["attitude_error_rad_max"].get<double>(), 1e-6);
-  EXPECT_NE(report["tasks"][0]["reason"].get<std::string>().find("use a smaller output.dt"), std::string::npos);
-  EXPECT_FALSE(std::filesystem::exists(out + "/trajectory.csv"));
+TEST(PlanCli, SamplesTooCoarseForTheTimingAreSlowedDownUntilTheyHoldTheAttitude) {
+  // output.dt = 2 s: at the speed the limits allow, the cubic interpolation between samples
+  // leaves the null space by more than the 1e-6 rad tolerance (1e-5 .. 1e-4 rad), although the
+  // planned path holds it. The same path timed slower (halvings of the speed) puts the samples
+  // closer along it: the plan lasts a power of two times longer, and simulate, which reads the
+  // samples, finds the attitude held.
+  const std::string plan = " --quiet --time-limit 600";
+  const std::string fine_out = tempDir("fine_dt"), coarse_out = tempDir("coarse_dt");
+  ASSERT_EQ(runCli("plan " + kSource + "/missions/servicer7-reach-handle.json -o " + fine_out + plan), 0);
+  const std::string coarse = writeMission("servicer7-reach-handle", [](nlohmann::json& m) { m["output"]["dt"] = 2.0; });
+  ASSERT_EQ(runCli("plan " + coarse + " -o " + coarse_out + plan), 0);
+  const nlohmann::json fine_report = nlohmann::json::parse(slurp(fine_out + "/report.json"));
+  const nlohmann::json report = nlohmann::json::parse(slurp(coarse_out + "/report.json"));
+  ASSERT_TRUE(report["solved"].get<bool>());
+  EXPECT_LE(report["attitude_error_rad_max"].get<double>(), 1e-6);
+  const double ratio = report["tasks"][0]["duration_s"].get<double>() / fine_report["tasks"][0]["duration_s"].get<double>();
+  EXPECT_GE(ratio, 1.9);
+  EXPECT_NEAR(std::exp2(std::round(std::log2(ratio))), ratio, 1e-3 * ratio) << "slowed by " << ratio;
+  EXPECT_EQ(runCli("simulate " + coarse + " " + coarse_out + "/trajectory.csv --json > /dev/null"), 0);
+
+  // A tolerance of 1e-9 rad: even 16 times slower the samples 2 s apart do not hold it.
+  const std::string tight = writeMission("servicer7-reach-handle", [](nlohmann::json& m) {
+    m["output"]["dt"] = 2.0;
+    m["reaction"]["attitude_tolerance_rad"] = 1e-9;
+  });
+  const std::string tight_out = tempDir("tight_dt");
+  EXPECT_EQ(runCli("plan " + tight + " -o " + tight_out + plan), 1);
+  const nlohmann::json refused = nlohmann::json::parse(slurp(tight_out + "/report.json"));
+  EXPECT_FALSE(refused["solved"].get<bool>());
+  EXPECT_GT(refused["attitude_error_rad_max"].get<double>(), 1e-9);
+  const std::string reason = refused["tasks"][0]["reason"].get<std::string>();
+  EXPECT_NE(reason.find("16 times slower"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("use a smaller output.dt"), std::string::npos) << reason;
+  EXPECT_FALSE(std::filesystem::exists(tight_out + "/trajectory.csv"));
+  for (const auto& d : {fine_out, coarse_out, tight_out}) std::filesystem::remove_all(d);
 }
 
 TEST(PlanCli, InterruptStopsTheSearchWritesTheReportAndExits130) {

@@ -15,6 +15,9 @@ void put(std::string& out, double v) {
   out += buf;
 }
 
+// Columns of trajectory.csv: t, q and dq of every joint, the base pose.
+double trajectoryColumns(std::size_t joints) { return 1.0 + 2.0 * static_cast<double>(joints) + 7.0; }
+
 }  // namespace
 
 std::string trajectoryCsv(const Trajectory& tr) {
@@ -70,11 +73,15 @@ std::string wheelsCsv(const WheelSchedule& w) {
   return out;
 }
 
+bool trajectoryFits(std::size_t samples, std::size_t joints) {
+  return trajectoryColumns(joints) * static_cast<double>(samples) <= limits::kMaxOutputNumbers;
+}
+
 void checkTrajectorySize(const std::string& mission_file, double duration_s, std::size_t samples,
                          std::size_t joints, double dt) {
-  const double columns = 1.0 + 2.0 * static_cast<double>(joints) + 7.0;  // t, q, dq, base pose
+  const double columns = trajectoryColumns(joints);
+  if (trajectoryFits(samples, joints)) return;
   const double numbers = columns * static_cast<double>(samples);
-  if (numbers <= limits::kMaxOutputNumbers) return;
   throw InputError(mission_file, "/output/dt",
                    "the plan lasts " + shortNumber(duration_s) + " s: " + shortNumber(static_cast<double>(samples)) +
                        " samples of " + shortNumber(columns) + " columns at output.dt = " + shortNumber(dt) +

@@ -16,6 +16,9 @@ std::string trajectoryCsv(const Trajectory& trajectory);
 nlohmann::json trajectoryJson(const Trajectory& trajectory);
 std::string wheelsCsv(const WheelSchedule& wheels);
 
+// Whether `samples` rows of `joints` moving joints stay within limits::kMaxOutputNumbers.
+bool trajectoryFits(std::size_t samples, std::size_t joints);
+
 // Refuses a trajectory whose files would exceed limits::kMaxOutputNumbers (samples x CSV
 // columns), before its samples are computed: InputError naming mission_file, /output/dt (the
 // knob), the numbers and the sample period that would fit.
