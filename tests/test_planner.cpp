@@ -14,6 +14,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <regex>
 #include <sstream>
 
 #include "dynamics/crba.hpp"
@@ -338,11 +339,11 @@ TEST(PlanCli, SameSeedGivesIdenticalFilesAndAnotherSeedAnotherPath) {
   for (const char* f : {"trajectory.csv", "trajectory.json"})
     EXPECT_EQ(slurp(a + "/" + f), slurp(b + "/" + f)) << f;
   EXPECT_NE(slurp(a + "/trajectory.csv"), slurp(c + "/trajectory.csv"));
-  // report.json differs only in the measured planning times.
-  nlohmann::json ra = nlohmann::json::parse(slurp(a + "/report.json")), rb = nlohmann::json::parse(slurp(b + "/report.json"));
-  for (auto* r : {&ra, &rb})
-    for (auto& t : (*r)["tasks"]) t.erase("planning_time_s");
-  EXPECT_EQ(ra, rb);
+  // report.json differs only in the measured planning times (README): byte for byte elsewhere.
+  const std::regex timing("\"planning_time_s\": *[-+.0-9eE]+");
+  const std::string ra = slurp(a + "/report.json"), rb = slurp(b + "/report.json");
+  EXPECT_NE(ra.find("\"planning_time_s\""), std::string::npos);
+  EXPECT_EQ(std::regex_replace(ra, timing, "T"), std::regex_replace(rb, timing, "T"));
   for (const auto& d : {a, b, c}) std::filesystem::remove_all(d);
 }
 
