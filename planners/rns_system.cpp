@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dynamics/free_floating.hpp"
 #include "dynamics/rns.hpp"
 
 namespace rnsplan {
@@ -162,6 +163,19 @@ const Eigen::VectorXd& RnsSystem::fullFromDriven(RnsScratch& s, const Eigen::Vec
   s.q_full = q_fixed_;
   for (int k = 0; k < numDriven(); ++k) s.q_full(split_.driven[k]) = x_a(k);
   return s.q_full;
+}
+
+Eigen::Vector3d RnsSystem::straightSegmentTurn(RnsScratch& s, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                               int* steps, double step) const {
+  const Eigen::VectorXd qa = fullFromDriven(s, a), qb = fullFromDriven(s, b);
+  const int n_steps = std::max(4, static_cast<int>(std::ceil((b - a).lpNorm<Eigen::Infinity>() / step)));
+  if (steps) *steps = n_steps;
+  const JointPath path = [&](double u, Eigen::VectorXd& q, Eigen::VectorXd& dq) {
+    dq = qb - qa;
+    q = qa + u * dq;
+  };
+  const Eigen::AngleAxisd turn(integrateBaseAttitude(model_, s.ws, path, 0.0, 1.0, n_steps, Eigen::Quaterniond::Identity()));
+  return turn.angle() * turn.axis();
 }
 
 void RnsSystem::drivenField(RnsScratch& s, const Eigen::VectorXd& x_a, const Eigen::VectorXd& v, Eigen::VectorXd& dq_a,

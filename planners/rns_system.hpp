@@ -117,6 +117,13 @@ class RnsSystem {
   double wheelShare() const { return split_.wheel_share; }
   // Full configuration for driven joints x_a, every other joint at q_fixed (into s.q_full).
   const Eigen::VectorXd& fullFromDriven(RnsScratch& s, const Eigen::VectorXd& x_a) const;
+  // Base attitude change (rotation vector, rad) when the driven joints move along the straight
+  // segment a -> b under zero momentum (integrateBaseAttitude: RK4, one step per `step` rad of the
+  // largest joint change, at least 4); the steps taken go to *steps when given. What a
+  // reactionless path between a and b must avoid: its joint loops make up for this turn.
+  Eigen::Vector3d straightSegmentTurn(RnsScratch& s, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                      int* steps = nullptr, double step = kStraightTurnStep) const;
+  static constexpr double kStraightTurnStep = 0.05;  // rad
 
   // Steering laws (unit-speed-normalized). gain: rate (1/time) of the final exponential
   // convergence, so the law slows down smoothly instead of chattering. Return state rates.

@@ -3,7 +3,6 @@
 // the sampleable goal (joint values or inverse kinematics) and the budgeted termination.
 #include "planners/steered_planner.hpp"
 
-#include "dynamics/free_floating.hpp"
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -32,13 +31,8 @@ namespace {
 // Longest tree extension, rad of joint-space distance: the steering function connects targets
 // this far away reliably (across the distribution, too), and the loops it needs stay short.
 constexpr double kRange = 0.35;
-// Inverse kinematics of link goals: restarts per goal sample, damped least-squares iterations
-// per restart, and the error (in tolerances) at which a solution is accepted.
+// Inverse kinematics of link goals (TaskGoal::solveNear): restarts per goal sample.
 constexpr int kIkRestarts = 8;
-constexpr int kIkIterations = 60;
-constexpr double kIkAccept = 0.5;
-// Integration step (rad of the largest joint change) of a straight joint segment's attitude.
-constexpr double kSegmentStep = 0.05;
 // Price of a gap across the distribution in the distance, rad^(1/2): a gap g needs loops of
 // size ~sqrt(g / sigma_b); 30 stands for sigma_b ~ 1e-3 rad/rad^2, the weak bracket directions
 // of a light arm on a heavy spacecraft (servicer7).
@@ -161,52 +155,16 @@ struct Context {
     return end;
   }
 
-  // Attitude change of the base, as a rotation vector (rad), when the driven joints move along
-  // the straight segment from a to b under zero momentum (integrateBaseAttitude, RK4).
+  // Attitude change of the base along the straight segment a -> b (RnsSystem::straightSegmentTurn).
   Eigen::Vector3d segmentAttitude(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-    const RnsSystem& sys = *req.system;
-    const Eigen::VectorXd qa = sys.fullFromDriven(scratch, a), qb = sys.fullFromDriven(scratch, b);
-    const int steps = std::max(4, static_cast<int>(std::ceil((b - a).lpNorm<Eigen::Infinity>() / kSegmentStep)));
+    int steps = 0;
+    const Eigen::Vector3d turn = req.system->straightSegmentTurn(scratch, a, b, &steps);
     work += 3 * static_cast<std::uint64_t>(steps);
-    const JointPath path = [&](double s, Eigen::VectorXd& q, Eigen::VectorXd& dq) {
-      dq = qb - qa;
-      q = qa + s * dq;
-    };
-    const Eigen::AngleAxisd turn(
-        integrateBaseAttitude(sys.model(), scratch.ws, path, 0.0, 1.0, steps, Eigen::Quaterniond::Identity()));
-    return turn.angle() * turn.axis();
+    return turn;
   }
 
-  // Inverse kinematics of the goal from x (in place): damped least squares on the
-  // tolerance-scaled error with a finite-difference Jacobian of the static map q -> goal error
-  // (base attitude held, base placed by the fixed CoM); minimum-norm steps, so a solution near
-  // x stays near x. True when the error is within kIkAccept tolerances.
-  bool inverseKinematics(Eigen::VectorXd& x) {
-    const RnsSystem& sys = *req.system;
-    const Eigen::ArrayXd lo = sys.lower().head(na), hi = sys.upper().head(na);
-    Eigen::VectorXd e, e_k;
-    constexpr double h = 1e-7;  // rad: forward differences of a smooth map, error ~1e-7 relative
-    for (int it = 0; it < kIkIterations; ++it) {
-      req.goal->normalizedResidual(scratch.ws, sys.fullFromDriven(scratch, x), e);
-      work += 1 + na / 4;
-      if (e.lpNorm<Eigen::Infinity>() <= kIkAccept) return true;
-      Eigen::MatrixXd J(e.size(), na);
-      for (int k = 0; k < na; ++k) {
-        Eigen::VectorXd xk = x;
-        xk(k) += h;
-        req.goal->normalizedResidual(scratch.ws, sys.fullFromDriven(scratch, xk), e_k);
-        J.col(k) = (e - e_k) / h;  // d(-e)/dq: the error decreases along J^T ...
-      }
-      Eigen::MatrixXd G = J * J.transpose();
-      G.diagonal().array() += 1e-3 * std::max(1.0, G.trace() / G.rows());
-      Eigen::VectorXd d = J.transpose() * G.ldlt().solve(e);
-      const double longest = d.lpNorm<Eigen::Infinity>();
-      if (longest > 0.3) d *= 0.3 / longest;  // rad: stay where the linearization holds
-      x = (x + d).array().max(lo).min(hi).matrix();
-    }
-    return false;
-  }
-
+  // Inverse kinematics of the goal from x, in place (TaskGoal::solveNear).
+  bool inverseKinematics(Eigen::VectorXd& x) { return req.goal->solveNear(scratch, x, work); }
 
   void recordStartTreeEdge(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
     const std::string ka = keyOf(a), kb = keyOf(b);
@@ -239,7 +197,7 @@ struct Context {
       if (!valid(x.head(na))) return false;
       nodes.push_back(x.head(na));
       rates.push_back(field(x).head(na));
-      if (goalError(x.head(na)) <= kIkAccept) {
+      if (goalError(x.head(na)) <= TaskGoal::kIkAccept) {
         reached = true;
         break;
       }

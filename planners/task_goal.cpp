@@ -1,7 +1,9 @@
 // Goal errors and their Jacobians (see task_goal.hpp).
 #include "planners/task_goal.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -89,6 +91,32 @@ void TaskGoal::normalizedResidual(Workspace& ws, const Eigen::VectorXd& q_full, 
   const Eigen::Isometry3d X_IF = linkPose(ws, q_full);
   e.head<3>() = (p_goal_ - X_IF.translation()) / tol_.position_m;
   if (R_goal_) e.tail<3>() = rotationVector(*R_goal_ * X_IF.linear().transpose()) / tol_.orientation_rad;
+}
+
+bool TaskGoal::solveNear(RnsScratch& s, Eigen::VectorXd& x, std::uint64_t& work, int iterations, double accept) const {
+  const int na = system_.numDriven();
+  const Eigen::ArrayXd lo = system_.lower().head(na), hi = system_.upper().head(na);
+  Eigen::VectorXd e, e_k;
+  constexpr double h = 1e-7;  // rad: forward differences of a smooth map, error ~1e-7 relative
+  for (int it = 0; it < iterations; ++it) {
+    normalizedResidual(s.ws, system_.fullFromDriven(s, x), e);
+    work += 1 + na / 4;
+    if (e.lpNorm<Eigen::Infinity>() <= accept) return true;
+    Eigen::MatrixXd J(e.size(), na);
+    for (int k = 0; k < na; ++k) {
+      Eigen::VectorXd xk = x;
+      xk(k) += h;
+      normalizedResidual(s.ws, system_.fullFromDriven(s, xk), e_k);
+      J.col(k) = (e - e_k) / h;  // d(-e)/dq: the error decreases along J^T ...
+    }
+    Eigen::MatrixXd G = J * J.transpose();
+    G.diagonal().array() += 1e-3 * std::max(1.0, G.trace() / G.rows());
+    Eigen::VectorXd d = J.transpose() * G.ldlt().solve(e);
+    const double longest = d.lpNorm<Eigen::Infinity>();
+    if (longest > 0.3) d *= 0.3 / longest;  // rad: stay where the linearization holds
+    x = (x + d).array().max(lo).min(hi).matrix();
+  }
+  return false;
 }
 
 int TaskGoal::effectiveDimension(Workspace& ws, const Eigen::VectorXd& q_full) const {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -42,6 +43,18 @@ class TaskGoal : public TaskErrorModel {
   // component group is <= 1. The base placed as for errors(); for inverse kinematics.
   void normalizedResidual(Workspace& ws, const Eigen::VectorXd& q_full, Eigen::VectorXd& e) const;
   bool satisfied(const GoalErrors& err) const { return err.normalized <= 1.0; }
+  // Inverse kinematics from the driven joints x_a (in place): damped least squares on the
+  // normalized residual with a forward-difference Jacobian of the static map q -> goal error
+  // (base attitude held, base placed by the fixed CoM), minimum-norm steps of at most 0.3 rad
+  // kept inside the system's joint bounds, so a solution near x_a stays near it. True when every
+  // residual component is within `accept` tolerances, within `iterations` steps; work grows by
+  // the residual evaluations (1 + n_a / 4 per step, in RK4-step units of the searches).
+  bool solveNear(RnsScratch& s, Eigen::VectorXd& x_a, std::uint64_t& work, int iterations = kIkIterations,
+                 double accept = kIkAccept) const;
+  // Defaults of solveNear: damped least-squares steps, and the error (in tolerances) at which a
+  // solution is accepted.
+  static constexpr int kIkIterations = 60;
+  static constexpr double kIkAccept = 0.5;
   // A short description for messages, e.g. `link "arm_ee" position+orientation`.
   std::string describe() const;
 

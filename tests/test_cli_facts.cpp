@@ -14,6 +14,8 @@
 #include <sstream>
 #include <string>
 
+#include "dynamics/rns.hpp"
+#include "model/urdf_loader.hpp"
 #include "random_robot.hpp"
 
 namespace rnsplan {
@@ -113,10 +115,55 @@ TEST_F(CliFacts, CheckNotesThatAGoalLargerThanTheRnsNeedsLoops) {
   const CliResult r = run("check " + path);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("note: task"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("the path will need joint loops"), std::string::npos) << r.out;
-  EXPECT_EQ(r.out.find("exceeds the RNS dimension 3 at the start with wheels off\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("goal dimension 6 exceeds the RNS dimension 3: the path needs joint loops that make up for"),
+            std::string::npos)
+      << r.out;
   EXPECT_NE(line(r.out, "RNS reach ").find("brackets span 6 of 6, sigma_b = "), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("reachable leaf"), std::string::npos) << r.out;
+}
+
+TEST_F(CliFacts, CheckGivesTheBaseTurnThatTheLoopsOfAFullJointGoalMustMakeUpFor) {
+  // servicer7, wheels off: a full configuration 2 mrad of arm_j1 away from the start. The
+  // straight joint path turns the base by w0 = -Hw^-1 Hbar dq to first order (the closed form
+  // from the coupling at the start, relative error ~1e-3 here).
+  const auto full_goal = [](double j1) {
+    return [j1](nlohmann::json& m) {
+      nlohmann::json joints = nlohmann::json::object();
+      for (int k = 1; k <= 7; ++k) joints["arm_j" + std::to_string(k)] = k == 2 ? 0.2 : 0.0;
+      joints["arm_j1"] = j1;
+      m["tasks"][0]["goal"] = {{"joints", joints}};
+      m["tasks"][0]["tolerance"] = {{"joint_rad", 1e-5}};
+    };
+  };
+  const CliResult r = run("check " + mission("servicer7-reach-handle", full_goal(0.002)));
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const std::string label = "the straight joint path to the nearest goal configuration turns the base ";
+  const std::size_t at = r.out.find(label);
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const double printed = std::stod(r.out.substr(at + label.size()));
+  const RobotModel model = loadUrdfFile(kSource + "/robots/servicer7/servicer7.urdf");
+  Workspace ws(model);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.numJoints()), dq = q;
+  q(*model.findJoint("arm_j2")) = 0.2;
+  q(*model.findJoint("arm_j1")) = 0.001;  // the segment's midpoint
+  dq(*model.findJoint("arm_j1")) = 0.002;
+  angularCoupling(model, ws, q);
+  const double expected = baseAngularVelocity(ws, dq).norm();
+  EXPECT_NEAR(printed, expected, 5e-3 * expected) << r.out;
+  EXPECT_NE(r.out.find("goal dimension 7 exceeds the RNS dimension 4"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("costly"), std::string::npos) << r.out;  // 2e-5 rad: a short loop
+
+  // Far away the turn is large and the note says it is costly; with the wheels assisting, the
+  // arm does not hold the attitude alone and there is no such note.
+  const CliResult far = run("check " + mission("servicer7-reach-handle", full_goal(1.5)));
+  ASSERT_EQ(far.exit_code, 0) << far.out;
+  EXPECT_NE(far.out.find("costly: expect a long or failed search"), std::string::npos) << far.out;
+  const CliResult assist = run("check " + mission("servicer7-reach-handle", [&](nlohmann::json& m) {
+    full_goal(1.5)(m);
+    m["reaction"]["wheels"] = "assist";
+  }));
+  ASSERT_EQ(assist.exit_code, 0) << assist.out;
+  EXPECT_EQ(assist.out.find(label), std::string::npos) << assist.out;
 }
 
 TEST_F(CliFacts, IntegrableRnsIsAWarningAndInspectReportsTheRank) {

@@ -20,6 +20,7 @@
 #include "mission/mission.hpp"
 #include "planners/mission_planner.hpp"
 #include "planners/rns_steering.hpp"
+#include "planners/task_goal.hpp"
 #include "trajectory/time_parametrization.hpp"
 
 namespace rnsplan {
@@ -101,6 +102,76 @@ TEST(RnsSteering, ConnectsAcrossTheDistributionWithoutTurningTheBase) {
     EXPECT_EQ(again.nodes[path.nodes.size() / 2], path.nodes[path.nodes.size() / 2]);
   }
   EXPECT_GE(solved, 8) << "of " << trials;
+}
+
+TEST(RnsSystem, StraightSegmentTurnIsTheCouplingToFirstOrderAndReversesWithTheSegment) {
+  const Mission mission = parseMissionFile(kSource + "/missions/servicer7-reach-handle.json");
+  const MissionScene scene = loadMissionScene(mission);
+  const RobotModel& model = *scene.model;
+  const RnsSystem sys = taskSystem(model, scene, false, scene.q_start);
+  RnsScratch s(model);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const Eigen::VectorXd from = sys.statePart(scene.q_start).head(sys.numDriven());
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd d(sys.numDriven());
+    for (int i = 0; i < d.size(); ++i) d(i) = unit(rng);
+    // A short segment: the turn is w0 = -Hw^-1 Hbar dq at its midpoint times its length, up to
+    // third-order terms (relative error ~ |h|^2).
+    const double h = 1e-3;
+    const Eigen::VectorXd to = from + h * d;
+    const Eigen::VectorXd mid = sys.fullFromDriven(s, from + 0.5 * h * d);
+    Workspace ws(model);
+    angularCoupling(model, ws, mid);
+    Eigen::VectorXd dq = Eigen::VectorXd::Zero(model.numJoints());
+    for (int i = 0; i < sys.numDriven(); ++i) dq(sys.driven()[i]) = h * d(i);
+    const Eigen::Vector3d expected = baseAngularVelocity(ws, dq);
+    const Eigen::Vector3d turn = sys.straightSegmentTurn(s, from, to);
+    EXPECT_LT((turn - expected).norm(), 1e-5 * expected.norm()) << turn.transpose() << " vs " << expected.transpose();
+    // A long segment run backwards undoes its rotation (w0 depends on q only): R(b -> a) = R(a -> b)^T.
+    const Eigen::VectorXd far = from + 0.8 * d;
+    int steps = 0;
+    const Eigen::Vector3d forward = sys.straightSegmentTurn(s, from, far, &steps);
+    const Eigen::Vector3d backward = sys.straightSegmentTurn(s, far, from);
+    EXPECT_GE(steps, 4);
+    EXPECT_GT(forward.norm(), 1e-3);
+    EXPECT_LT((forward + backward).norm(), 1e-6 * forward.norm());
+  }
+}
+
+TEST(TaskGoal, SolveNearMovesOnlyTheGoalJointsForAJointGoalAndMeetsALinkGoal) {
+  const Mission mission = parseMissionFile(kSource + "/missions/servicer7-reach-handle.json");
+  const MissionScene scene = loadMissionScene(mission);
+  const RobotModel& model = *scene.model;
+  const RnsSystem sys = taskSystem(model, scene, false, scene.q_start);
+  RnsScratch s(model);
+  const Eigen::VectorXd from = sys.statePart(scene.q_start).head(sys.numDriven());
+  // Minimum-norm steps: a goal on three joints leaves the other four where they were.
+  Mission::Task stow;
+  stow.name = "stow";
+  stow.goal = Mission::JointGoal{{{"arm_j4", 0.7}, {"arm_j5", -0.4}, {"arm_j6", 0.3}}};
+  const TaskGoal joint_goal(sys, stow, scene.X_IB_start.linear(), scene.r_IG);
+  Eigen::VectorXd x = from;
+  std::uint64_t work = 0;
+  ASSERT_TRUE(joint_goal.solveNear(s, x, work));
+  EXPECT_GT(work, 0u);
+  const Eigen::VectorXd q = sys.fullFromDriven(s, x);
+  for (int j = 0; j < model.numJoints(); ++j) {
+    const std::string& name = model.jointName(j);
+    const double target = name == "arm_j4" ? 0.7 : name == "arm_j5" ? -0.4 : name == "arm_j6" ? 0.3 : scene.q_start(j);
+    const double allowed = (name == "arm_j4" || name == "arm_j5" || name == "arm_j6")
+                               ? TaskGoal::kIkAccept * stow.tolerance.joint_rad
+                               : 1e-15;
+    EXPECT_LE(std::abs(q(j) - target), allowed) << name;
+  }
+  // The shipped link goal: its error at the solution is within the acceptance, measured by
+  // TaskGoal::errors (the goal's own report of position error in metres).
+  const TaskGoal link_goal(sys, mission.tasks[0], scene.X_IB_start.linear(), scene.r_IG);
+  x = from;
+  ASSERT_TRUE(link_goal.solveNear(s, x, work));
+  const GoalErrors e = link_goal.errors(s.ws, sys.fullFromDriven(s, x));
+  EXPECT_LE(e.position_m, TaskGoal::kIkAccept * mission.tasks[0].tolerance.position_m + 1e-12);
+  EXPECT_TRUE(link_goal.satisfied(e));
 }
 
 TEST(RnsSteering, AssistFieldIsReactionlessForArmAndWheelsTogether) {

@@ -5,6 +5,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <variant>
@@ -20,6 +21,12 @@
 
 namespace rnsplan::cli {
 namespace {
+
+// Straight-path base turn (rad) above which a goal off the RNS leaf is called costly. Measured
+// (rnsplan_make_missions --seed 11 --count 3, walk-joints on servicer7, chain7 and ets7, default
+// budget): below 0.01 rad 6 of 8 solved, the one above (0.0106) not; tool goals at uniformly drawn
+// configurations turn it by 0.13-0.25 rad at their IK solutions and almost all fail.
+constexpr double kCostlyTurn = 0.01;
 
 struct CheckOptions {
   std::string mission;
@@ -115,6 +122,12 @@ int runCheck(const CheckOptions& opt) {
   std::printf("tasks        %zu (goal links at the start: inertial frame, base placed by the fixed CoM)\n",
               mission.tasks.size());
   const nlohmann::json goal_links = goalLinkPositions(mission, model, scene.q_start, scene.X_IB_start);
+  // With the attitude held by the arm alone (wheels off, no compensators), what holding it costs
+  // for each task: the nearest goal configuration (inverse kinematics from where the previous
+  // task's ended, the start first) and the base turn of the straight joint path to it, which the
+  // path's joint loops must make up for.
+  const bool arm_holds_attitude = mission.reaction.wheels == WheelMode::Off && scene.compensators.empty();
+  Eigen::VectorXd x_from = sys.statePart(scene.q_start).head(sys.numDriven());
   for (std::size_t t = 0, link_goal = 0; t < mission.tasks.size(); ++t) {
     const Mission::Task& task = mission.tasks[t];
     const TaskGoal goal(sys, task, scene.X_IB_start.linear(), scene.r_IG);
@@ -127,12 +140,29 @@ int runCheck(const CheckOptions& opt) {
                          std::to_string(dim) + " of the goal's " + std::to_string(goal.dimension()) +
                          " directions (a singular pose, or a structure such as a planar arm's that never spans "
                          "them; then the goal must lie on what the arm reaches)");
-    if (dim > rns_dim)
-      notes.push_back("task \"" + task.name + "\": goal dimension " + std::to_string(dim) + " exceeds the RNS dimension " +
-                      std::to_string(rns_dim) + " at the start" +
-                      (mission.reaction.wheels == WheelMode::Off ? " with wheels off" : "") +
-                      ": the goal cannot be tracked directly, the path will need joint loops (costly: area ~ "
-                      "distance / sigma_b)");
+    // A goal of no more dimensions than the RNS can be tracked by null-space task control
+    // (a leaf of D meets its goal set); a larger one, a full configuration say, lies off the leaf
+    // and needs loops, the longer the more its straight joint path turns the base.
+    Eigen::VectorXd x_goal = x_from;
+    std::uint64_t ik_work = 0;
+    if (arm_holds_attitude && dim > rns_dim && goal.solveNear(scratch, x_goal, ik_work)) {
+      const double turn = sys.straightSegmentTurn(scratch, x_from, x_goal).norm();
+      std::printf("  %-22s the straight joint path to the nearest goal configuration turns the base %.3g rad\n", "",
+                  turn);
+      if (turn > mission.reaction.attitude_tolerance_rad) {
+        char cost[400];
+        std::snprintf(cost, sizeof cost,
+                      "goal dimension %d exceeds the RNS dimension %d: the path needs joint loops that make up for "
+                      "the %.3g rad by which the straight joint path to the nearest goal configuration turns the "
+                      "base (tolerance %.3g rad)",
+                      dim, rns_dim, turn, mission.reaction.attitude_tolerance_rad);
+        notes.push_back("task \"" + task.name + "\": " + cost +
+                        (turn > kCostlyTurn ? "; costly: expect a long or failed search, or let reaction wheels "
+                                              "help (reaction.wheels \"assist\"), or set a nearer or looser goal"
+                                            : ""));
+      }
+    }
+    x_from = x_goal;
     if (!brackets_span)
       warnings.push_back("task \"" + task.name + "\": the RNS and its first-level brackets span only " +
                          std::to_string(brackets.span_rank) + " of " + std::to_string(brackets.n) +
