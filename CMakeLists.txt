@@ -51,13 +51,15 @@ find_package(nlohmann_json 3 REQUIRED)
 # TinyXML, urdfdom's XML parser (libtinyxml-dev comes with liburdfdom-dev): line numbers of XML errors.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TinyXML REQUIRED IMPORTED_TARGET tinyxml)
+# NLopt (libnlopt-cxx-dev), the derivative-free optimizer of the excitation design (src/identify/).
+pkg_check_modules(NLopt REQUIRED IMPORTED_TARGET nlopt_cxx)
 # omplConfig also lists Boost's development .so links (needing extra -dev packages); libompl
 # already records its Boost runtime dependencies, so link OMPL itself only.
 set(RNSPLAN_OMPL_LIBRARIES ${OMPL_LIBRARIES})
 list(FILTER RNSPLAN_OMPL_LIBRARIES INCLUDE REGEX "ompl")
 message(STATUS "rnsplan dependencies: Eigen ${Eigen3_VERSION}, OMPL ${OMPL_VERSION}, "
                "FCL ${fcl_VERSION}, urdfdom ${urdfdom_VERSION}, CLI11 ${CLI11_VERSION}, "
-               "nlohmann_json ${nlohmann_json_VERSION}")
+               "nlohmann_json ${nlohmann_json_VERSION}, NLopt ${NLopt_VERSION}")
 
 set(RNSPLAN_WARNINGS -Wall -Wextra)
 
@@ -72,7 +74,7 @@ target_include_directories(rnsplan_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJE
 target_include_directories(rnsplan_core SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(rnsplan_core PUBLIC Eigen3::Eigen fcl nlohmann_json::nlohmann_json
                                           ${RNSPLAN_OMPL_LIBRARIES} ${urdfdom_LIBRARIES}
-                                   PRIVATE PkgConfig::TinyXML)
+                                   PRIVATE PkgConfig::TinyXML PkgConfig::NLopt)
 target_compile_options(rnsplan_core PRIVATE ${RNSPLAN_WARNINGS})
 target_compile_definitions(rnsplan_core PUBLIC RNSPLAN_VERSION="${PROJECT_VERSION}")
 

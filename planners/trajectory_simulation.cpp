@@ -167,6 +167,8 @@ void Simulator::measureSampleLimits() {
 }
 
 void Simulator::measureSample(const TrajectorySample& s) {
+  TrajectorySample recorded{s.t, x_.q, x_.dq, x_.q_IB, x_.p_IB, x_.nu0.head<3>(), x_.nu0.tail<3>()};
+  r_.record.samples.push_back(std::move(recorded));
   const Eigen::VectorXd dev = (x_.q - s.q).cwiseAbs();
   Eigen::Index worst = 0;
   if (dev.size() > 0 && dev.maxCoeff(&worst) > r_.tracking_error_max) {
@@ -267,6 +269,8 @@ SimulationReport Simulator::run(const FreeFloatingState& start) {
   x_ = start;
   q_IB_start_ = start.q_IB;
   r_.samples = S.size();
+  r_.record.joint_names = file_.trajectory.joint_names;
+  r_.record.dt = file_.trajectory.dt;
   r_.servo_bandwidth_rad_s = options_.servo_bandwidth_rad_s;
   r_.duration_s = S.back().t - S.front().t;
   r_.has_base_prediction = file_.has_base_pose;

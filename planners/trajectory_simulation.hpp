@@ -134,6 +134,10 @@ struct SimulationReport {
   double clearance_time_s = 0.0;
   CollisionPair clearance_pair;
 
+  // The simulated motion at the CSV's sample times: q, dq, base pose, base twist (v_B, w_B, base
+  // frame): what sensors on the real robot would record (`simulate --record`, `identify`).
+  Trajectory record;
+
   // From the trajectory's task spans; without them only the last task, at the final sample.
   bool task_spans = false;
   std::vector<SimulatedTask> tasks;

@@ -1,5 +1,7 @@
-// `rnsplan simulate MISSION.json TRAJECTORY.csv [--step S] [--json]`: the independent dynamic
-// check of a trajectory (planners/trajectory_simulation.hpp), printed as a report.
+// `rnsplan simulate MISSION.json TRAJECTORY.csv [--step S] [--json] [--record FILE [--noise F]
+// [--noise-seed N]]`: the independent dynamic check of a trajectory
+// (planners/trajectory_simulation.hpp), printed as a report; optionally the simulated motion
+// written as a record for `identify`, with seeded measurement noise (identify/motion_record.hpp).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -7,12 +9,15 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "identify/motion_record.hpp"
 #include "mission/mission.hpp"
 #include "model/errors.hpp"
 #include "model/limits.hpp"
 #include "planners/mission_planner.hpp"
 #include "planners/trajectory_simulation.hpp"
 #include "trajectory/csv_reader.hpp"
+#include "trajectory/export.hpp"
+#include "trajectory/output_folder.hpp"
 
 namespace rnsplan::cli {
 namespace {
@@ -23,6 +28,9 @@ struct SimulateOptions {
   double step = 0.0;
   double servo = SimulationOptions::kDefaultServoBandwidth;
   bool json = false;
+  std::string record;
+  double noise = 0.0;
+  std::uint32_t noise_seed = 1;
 };
 
 // Bounds of the options: the step at least the CSV's finest sample spacing, at most 1 s; the
@@ -115,10 +123,25 @@ int runSimulate(const SimulateOptions& opt) {
     throw InputError("--servo", "", shortNumber(opt.servo) + " rad/s at --step " + shortNumber(opt.step) +
                                         " s: w h = " + shortNumber(opt.servo * opt.step) +
                                         " must be at most 1 (RK4 of the servo is unstable beyond ~2.8)");
+  // Prepared before the simulation: a folder that cannot be written is refused first.
+  std::unique_ptr<OutputFolder> record;
+  if (!opt.record.empty()) {
+    const std::filesystem::path path(opt.record);
+    if (path.filename().empty() || std::filesystem::is_directory(path))
+      throw InputError("--record", "", opt.record + " is a folder; name the record file, e.g. record.csv");
+    record = std::make_unique<OutputFolder>(path.parent_path().empty() ? "." : path.parent_path().string(),
+                                            std::vector<std::string>{path.filename().string()},
+                                            std::vector<std::string>{opt.mission, opt.trajectory});
+  }
   SimulationOptions options;
   options.step_s = opt.step;
   options.servo_bandwidth_rad_s = opt.servo;
-  const SimulationReport report = simulateTrajectory(mission, *scene.model, *scene.world, file, opt.trajectory, options);
+  SimulationReport report = simulateTrajectory(mission, *scene.model, *scene.world, file, opt.trajectory, options);
+  if (record) {
+    addMeasurementNoise(report.record, opt.noise, opt.noise_seed);
+    record->write(std::filesystem::path(opt.record).filename().string(), trajectoryCsv(report.record, true));
+    record->commit();
+  }
   if (opt.json) {
     std::cout << simulationReportJson(report).dump(2) << "\n";
     if (!report.withinLimits()) std::cerr << "outside the mission's limits: " << failedLimits(report) << "\n";
@@ -153,6 +176,15 @@ void setupSimulate(CLI::App& app, int& exit_code) {
                       std::to_string(static_cast<int>(SimulationOptions::kDefaultServoBandwidth)) + ")")
       ->check(finiteIn(0.0, kMaxServo));
   sub->add_flag("--json", opt->json, "print the report as JSON");
+  sub->add_option("--record", opt->record,
+                  "write the simulated motion (q, dq, base pose and twist at the CSV's sample times) to this CSV,\n"
+                  "a record for `identify`");
+  auto* noise = sub->add_option("--noise", opt->noise,
+                                "measurement noise on the record: sd as a fraction of each channel's RMS (e.g. 0.01)")
+                    ->check(finiteIn(0.0, 1.0));
+  auto* seed = sub->add_option("--noise-seed", opt->noise_seed, "seed of the measurement noise (default 1)");
+  noise->needs("--record");
+  seed->needs("--noise");
   sub->callback([opt, &exit_code] { exit_code = runSimulate(*opt); });
 }
 

@@ -660,7 +660,7 @@ Mission parseMissionJson(const json& doc, const std::string& source_path) {
                            " (this rnsplan reads format 1)");
 
   r.object(doc, "", {"$schema", "rnsplan", "name", "description", "robot", "start", "environment",
-                     "tasks", "reaction", "limits", "planner", "output", "expect"});
+                     "tasks", "reaction", "limits", "planner", "output", "expect", "identify"});
   Mission m;
   m.source = source_path;
   if (const json* v = Reader::find(doc, "$schema")) r.string(*v, "/$schema", "URI of the mission schema");
@@ -718,6 +718,11 @@ Mission parseMissionJson(const json& doc, const std::string& source_path) {
     if (const json* dt = Reader::find(*v, "dt")) m.output.dt = r.inRange(*dt, "/output/dt", limits::kOutputDt);
   }
   if (const json* v = Reader::find(doc, "expect")) m.expect = parseExpect(r, *v, "/expect");
+  if (const json* v = Reader::find(doc, "identify")) {
+    r.object(*v, "/identify", {"unknown_links"});
+    if (const json* links = Reader::find(*v, "unknown_links"))
+      m.identify.unknown_links = r.names(*links, "/identify/unknown_links", "link name", true);
+  }
   return m;
 }
 
@@ -836,6 +841,8 @@ void validateMissionAgainstRobot(const Mission& m, const RobotModel& model) {
                         "; name a link of an arm");
     }
   }
+  for (std::size_t i = 0; i < m.identify.unknown_links.size(); ++i)
+    link(m.identify.unknown_links[i], child("/identify/unknown_links", i));
   if (m.reaction.compensators) {
     for (std::size_t i = 0; i < m.reaction.compensators->size(); ++i) {
       const std::string& name = (*m.reaction.compensators)[i];

@@ -135,6 +135,12 @@ struct Mission {
     std::optional<double> task_orientation_error_rad_max;
   };
 
+  // Inertial identification (`rnsplan identify`): the URDF links whose inertial parameters are
+  // unknown, e.g. a grasped payload (a fixed link on the tool); empty when the mission has none.
+  struct Identify {
+    std::vector<std::string> unknown_links;  // link names, no repeats
+  };
+
   std::string source;  // the mission file as the user named it; the file in every message
   std::string name;    // [A-Za-z0-9][A-Za-z0-9._-]*, so it can name the output folder
   std::optional<std::string> description;
@@ -147,6 +153,7 @@ struct Mission {
   Planner planner;
   Output output;
   Expect expect;
+  Identify identify;
 };
 
 // Deepest nesting of arrays and objects in a JSON input: a mission needs 5 levels; nlohmann's
@@ -176,7 +183,7 @@ Mission parseMissionJson(const nlohmann::json& doc, const std::string& source_pa
 RobotModel loadMissionRobot(const Mission& mission, bool strict_inertia = false);
 
 // Checks the mission against its robot: joints and links named in start, goals,
-// disabled_collisions, reaction_wheels and compensators exist, joint values lie within the URDF
+// disabled_collisions, reaction_wheels, compensators and identify.unknown_links exist, joint values lie within the URDF
 // limits, wheels are continuous joints on the base (validateWheels), compensators are not wheels
 // and goals do not name wheels.
 void validateMissionAgainstRobot(const Mission& mission, const RobotModel& model);

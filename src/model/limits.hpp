@@ -61,6 +61,9 @@ inline constexpr NumberRange kJointPosition{
 // Joint rates of trajectory samples (dq columns of a CSV).
 inline constexpr NumberRange kJointRate{
     -1e4, 1e4, "rad/s (m/s for prismatic joints)", "no joint moves faster; larger rates overflow the dynamics"};
+// Base twist components of a motion record (base frame).
+inline constexpr NumberRange kBaseTwist{
+    -1e4, 1e4, "m/s or rad/s", "no spacecraft base moves faster; larger rates overflow the dynamics"};
 // Times of trajectory samples.
 inline constexpr NumberRange kSampleTime{
     -1e7, 1e7, "s", "116 days; beyond, a double resolves times only to ~1e-9 s"};

@@ -70,6 +70,10 @@ struct Frame {
   std::string name;
   int body = 0;
   Eigen::Isometry3d X_BF = Eigen::Isometry3d::Identity();  // link frame F in body frame B
+  // The link's own <inertial> in its frame F (com p_FC, inertia about C in F axes); zero mass
+  // for a massless frame. Body::inertia is the merge of these over the body's links; inertial
+  // identification (identify/) keeps one link, e.g. a grasped payload, apart from its body.
+  MassProperties inertia;
 };
 
 class RobotModel {

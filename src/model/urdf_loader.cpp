@@ -212,7 +212,7 @@ class Builder {
         throw InputError(source_, "link \"" + link.name + "\"",
                          "is reached twice (a joint names it as both parent and child, or the links form "
                          "a loop); a URDF must be a tree");
-    frames_.push_back(Frame{link.name, body, X_BL});
+    frames_.push_back(Frame{link.name, body, X_BL, MassProperties{}});
     addInertial(link, body, X_BL);
     addCollisions(link, body, X_BL);
 
@@ -350,7 +350,9 @@ class Builder {
       warnings_.push_back(source_ + ": " + place + ": " + os.str() + "; loaded anyway");
     }
     checkOrigin(toIsometry(in.origin), place + " <origin>");
-    const Eigen::Isometry3d X_BC = X_BL * toIsometry(in.origin);
+    const Eigen::Isometry3d X_LC = toIsometry(in.origin);
+    frames_.back().inertia = MassProperties{in.mass, X_LC.translation(), X_LC.linear() * I * X_LC.linear().transpose()};
+    const Eigen::Isometry3d X_BC = X_BL * X_LC;
     masses_[body].push_back(PartialMass{in.mass, X_BC.translation(),
                                         X_BC.linear() * I * X_BC.linear().transpose()});
   }

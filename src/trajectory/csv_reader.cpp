@@ -1,6 +1,7 @@
 // Trajectory CSV and task-span readers (see csv_reader.hpp).
 #include "trajectory/csv_reader.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -24,6 +25,7 @@ constexpr double kQuaternionNormTolerance = 1e-6;
 constexpr NumberRange kQuaternionComponent{-1.1, 1.1, "", "a component of a unit quaternion"};
 
 const char* const kBaseColumns[] = {"base.x", "base.y", "base.z", "base.qw", "base.qx", "base.qy", "base.qz"};
+const char* const kTwistColumns[] = {"base.vx", "base.vy", "base.vz", "base.wx", "base.wy", "base.wz"};
 
 std::string trim(const std::string& s) {
   const auto first = s.find_first_not_of(" \t\r");
@@ -57,7 +59,7 @@ double parseCell(const std::string& cell, const std::string& source, std::size_t
 
 // What a column holds: the time, q or dq of joint `index`, or base component `index`.
 struct Column {
-  enum class Kind { Time, Position, Rate, Base } kind = Kind::Time;
+  enum class Kind { Time, Position, Rate, Base, Twist } kind = Kind::Time;
   int index = 0;
 };
 
@@ -70,7 +72,8 @@ std::vector<std::string> expectedColumns(const std::vector<std::string>& joints)
 
 std::string expectedText(const std::vector<std::string>& joints) {
   return "expected columns: " + joinNames(expectedColumns(joints), 1000) + ", optionally " +
-         joinNames(std::vector<std::string>(std::begin(kBaseColumns), std::end(kBaseColumns)));
+         joinNames(std::vector<std::string>(std::begin(kBaseColumns), std::end(kBaseColumns))) + " and " +
+         joinNames(std::vector<std::string>(std::begin(kTwistColumns), std::end(kTwistColumns)));
 }
 
 std::vector<Column> parseHeader(const std::string& header, const std::string& source,
@@ -81,6 +84,7 @@ std::vector<Column> parseHeader(const std::string& header, const std::string& so
     known["dq." + joints[j]] = {Column::Kind::Rate, static_cast<int>(j)};
   }
   for (int b = 0; b < 7; ++b) known[kBaseColumns[b]] = {Column::Kind::Base, b};
+  for (int b = 0; b < 6; ++b) known[kTwistColumns[b]] = {Column::Kind::Twist, b};
 
   std::vector<Column> columns;
   std::map<std::string, bool> seen;
@@ -104,6 +108,12 @@ std::vector<Column> parseHeader(const std::string& header, const std::string& so
   if (!base_missing.empty() && base_missing.size() < 7)
     throw InputError(source, place(1), "the base pose needs all seven base.* columns or none; missing " +
                                            joinNames(base_missing));
+  std::vector<std::string> twist_missing;
+  for (const char* b : kTwistColumns)
+    if (!seen[b]) twist_missing.push_back(b);
+  if (!twist_missing.empty() && twist_missing.size() < 6)
+    throw InputError(source, place(1), "the base twist needs all six columns base.vx .. base.wz or none; missing " +
+                                           joinNames(twist_missing));
   return columns;
 }
 
@@ -125,7 +135,11 @@ TrajectoryFile parseTrajectoryCsv(const std::string& text, const std::string& so
   Trajectory& tr = file.trajectory;
   tr.joint_names = joint_names;
   const Eigen::Index n = static_cast<Eigen::Index>(joint_names.size());
-  file.has_base_pose = columns.size() == expectedColumns(joint_names).size() + 7;
+  const auto has = [&](Column::Kind kind) {
+    return std::any_of(columns.begin(), columns.end(), [&](const Column& c) { return c.kind == kind; });
+  };
+  file.has_base_pose = has(Column::Kind::Base);
+  file.has_base_twist = has(Column::Kind::Twist);
   while (std::getline(in, line)) {
     ++line_no;
     if (trim(line).empty()) continue;
@@ -137,12 +151,14 @@ TrajectoryFile parseTrajectoryCsv(const std::string& text, const std::string& so
     s.q.resize(n);
     s.dq.resize(n);
     double base[7] = {0, 0, 0, 1, 0, 0, 0};
+    double twist[6] = {0, 0, 0, 0, 0, 0};
     for (std::size_t c = 0; c < cells.size(); ++c) {
       const double v = parseCell(cells[c], source, line_no, names[c]);
       // Huge values would reach FCL (whose GJK aborts the process on them) and the dynamics.
       const NumberRange& range = columns[c].kind == Column::Kind::Time       ? limits::kSampleTime
                                  : columns[c].kind == Column::Kind::Position ? limits::kJointPosition
                                  : columns[c].kind == Column::Kind::Rate     ? limits::kJointRate
+                                 : columns[c].kind == Column::Kind::Twist    ? limits::kBaseTwist
                                  : columns[c].index < 3                      ? limits::kCoordinate
                                                                              : kQuaternionComponent;
       if (!range.contains(v)) throw InputError(source, place(line_no, names[c]), outOfRange(v, range));
@@ -151,6 +167,7 @@ TrajectoryFile parseTrajectoryCsv(const std::string& text, const std::string& so
         case Column::Kind::Position: s.q(columns[c].index) = v; break;
         case Column::Kind::Rate: s.dq(columns[c].index) = v; break;
         case Column::Kind::Base: base[columns[c].index] = v; break;
+        case Column::Kind::Twist: twist[columns[c].index] = v; break;
       }
     }
     if (!tr.samples.empty() && !(s.t > tr.samples.back().t)) {
@@ -174,6 +191,8 @@ TrajectoryFile parseTrajectoryCsv(const std::string& text, const std::string& so
       throw InputError(source, place(line_no), os.str());
     }
     s.q_IB = quat.normalized();
+    s.v_B = Eigen::Vector3d(twist[0], twist[1], twist[2]);
+    s.w_B = Eigen::Vector3d(twist[3], twist[4], twist[5]);
     tr.samples.push_back(std::move(s));
   }
   if (tr.samples.size() < 2)

@@ -1,7 +1,9 @@
 // Reading trajectories back from disk: trajectory.csv (SPEC.md "Outputs": t, q.<joint> and
 // dq.<joint> for every moving joint, optionally the predicted base pose base.x .. base.qz) and
 // the task boundaries of trajectory.json. Files need not come from rnsplan: columns may come in
-// any order, samples need not be uniform in time, the base columns may be absent. Every defect
+// any order, samples need not be uniform in time, the base columns may be absent. A motion
+// record (`simulate --record`, `identify`) may add the base twist in the base frame,
+// base.vx, base.vy, base.vz (m/s, the base origin) and base.wx, base.wy, base.wz (rad/s). Every defect
 // throws InputError(file, "line L[, column C]", what is wrong) (model/errors.hpp).
 #pragma once
 
@@ -18,10 +20,12 @@ struct TrajectoryFile {
   // period of a uniform file); tasks is empty (the CSV has no task boundaries).
   Trajectory trajectory;
   bool has_base_pose = false;  // all seven base.* columns present (else p_IB, q_IB are identity)
+  bool has_base_twist = false;  // all six twist columns present (else v_B, w_B are zero)
 };
 
 // Reads the CSV at path. joint_names: every moving joint of the robot, model order; each needs
 // its q.<name> and dq.<name> column, and any other column than these, t and base.* is an error.
+// The twist columns come all six or none.
 TrajectoryFile readTrajectoryCsv(const std::string& path, const std::vector<std::string>& joint_names);
 
 // The same for CSV text already in memory; source names it in messages.

@@ -17,11 +17,12 @@ void put(std::string& out, double v) {
 
 }  // namespace
 
-std::string trajectoryCsv(const Trajectory& tr) {
+std::string trajectoryCsv(const Trajectory& tr, bool with_twist) {
   std::string out = "t";
   for (const std::string& j : tr.joint_names) out += ",q." + j;
   for (const std::string& j : tr.joint_names) out += ",dq." + j;
-  out += ",base.x,base.y,base.z,base.qw,base.qx,base.qy,base.qz\n";
+  out += ",base.x,base.y,base.z,base.qw,base.qx,base.qy,base.qz";
+  out += with_twist ? ",base.vx,base.vy,base.vz,base.wx,base.wy,base.wz\n" : "\n";
   for (const TrajectorySample& s : tr.samples) {
     put(out, s.t);
     for (Eigen::Index i = 0; i < s.q.size(); ++i) out += ",", put(out, s.q(i));
@@ -31,6 +32,10 @@ std::string trajectoryCsv(const Trajectory& tr) {
     out += ",", put(out, s.q_IB.x());
     out += ",", put(out, s.q_IB.y());
     out += ",", put(out, s.q_IB.z());
+    if (with_twist) {
+      for (int i = 0; i < 3; ++i) out += ",", put(out, s.v_B(i));
+      for (int i = 0; i < 3; ++i) out += ",", put(out, s.w_B(i));
+    }
     out += "\n";
   }
   return out;

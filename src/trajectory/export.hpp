@@ -12,7 +12,8 @@
 
 namespace rnsplan {
 
-std::string trajectoryCsv(const Trajectory& trajectory);
+// with_twist adds the base twist columns base.vx .. base.wz (a motion record, csv_reader.hpp).
+std::string trajectoryCsv(const Trajectory& trajectory, bool with_twist = false);
 nlohmann::json trajectoryJson(const Trajectory& trajectory);
 std::string wheelsCsv(const WheelSchedule& wheels);
 

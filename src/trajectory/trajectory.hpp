@@ -13,6 +13,10 @@ struct TrajectorySample {
   Eigen::VectorXd q, dq;          // every moving joint, model order (rad, rad/s; m, m/s)
   Eigen::Quaterniond q_IB = Eigen::Quaterniond::Identity();  // base attitude, inertial frame
   Eigen::Vector3d p_IB = Eigen::Vector3d::Zero();            // base origin, inertial frame, m
+  // Base twist in the base frame (velocity of the base origin, angular velocity), read from a
+  // record's optional base.vx .. base.wz columns (zero when absent; plans do not write them).
+  Eigen::Vector3d v_B = Eigen::Vector3d::Zero();  // m/s
+  Eigen::Vector3d w_B = Eigen::Vector3d::Zero();  // rad/s
 };
 
 struct TaskSpan {

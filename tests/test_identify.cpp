@@ -1,0 +1,398 @@
+// Inertial-parameter identification from momentum (src/identify/, PHYSICS.md sec. 5), on random
+// URDF trees (fixed seeds): the regressor against the dynamics' total momentum (CRBA rows, an
+// independent computation), the link-to-body parameter transform against the loader's merge,
+// the identifiable set (dependent columns are the combinations K says, on fresh states), exact
+// recovery from noise-free records of a "true" robot by a model with wrong unknown links, and a
+// Monte Carlo of 1 % measurement noise against the predicted standard deviations.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "dynamics/crba.hpp"
+#include "dynamics/free_floating.hpp"
+#include "dynamics/gjm.hpp"
+#include "dynamics/kinematics.hpp"
+#include "cli_run.hpp"
+#include "identify/excitation_design.hpp"
+#include "identify/inertial_identification.hpp"
+#include "identify/momentum_regressor.hpp"
+#include "identify/motion_record.hpp"
+#include "mission/mission.hpp"
+#include "planners/mission_planner.hpp"
+#include "model/urdf_loader.hpp"
+#include "random_robot.hpp"
+
+namespace rnsplan {
+namespace {
+
+using Eigen::VectorXd;
+
+VectorXd randomVector(std::mt19937& rng, Eigen::Index n, double scale = 1.0) {
+  std::normal_distribution<double> normal(0.0, scale);
+  VectorXd v(n);
+  for (Eigen::Index k = 0; k < n; ++k) v(k) = normal(rng);
+  return v;
+}
+
+VectorXd bodyParameters(const RobotModel& model) {
+  VectorXd phi(kInertialParameters * model.numBodies());
+  for (int b = 0; b < model.numBodies(); ++b)
+    phi.segment<kInertialParameters>(kInertialParameters * b) = inertialParameters(model.body(b).inertia);
+  return phi;
+}
+
+// A zero-momentum record of `model`: random q (within +-1 rad / the limits), random dq, the
+// base twist nu0 = Jbm(q) dq that zero momentum gives (gjm.hpp).
+std::vector<MotionSample> zeroMomentumRecord(const RobotModel& model, std::uint32_t seed, int samples) {
+  std::mt19937 rng(seed);
+  Workspace ws(model);
+  std::vector<MotionSample> out(static_cast<std::size_t>(samples));
+  for (MotionSample& s : out) {
+    s.q = randomVector(rng, model.numJoints(), 0.5);
+    for (int j = 0; j < model.numJoints(); ++j) {
+      const Body& b = model.jointBody(j);
+      s.q(j) = std::clamp(s.q(j), std::max(b.lower, -3.0), std::min(b.upper, 3.0));
+    }
+    s.dq = randomVector(rng, model.numJoints());
+    s.nu0 = baseTwistMap(model, ws, s.q) * s.dq;
+  }
+  return out;
+}
+
+// The unknown links of a test: one moving link's body and one fixed massive link (merged into
+// another body by the loader), as a payload on a tool would be.
+std::vector<int> unknownFrames(const RobotModel& model) {
+  return {*model.findFrame("l3"), *model.findFrame("f1")};
+}
+
+// The true inertias of the unknown links, changed: the "wrong" model the identification starts
+// from (mass x1.5, com shifted by 5 cm, inertia x0.7).
+RobotModel wrongModel(const RobotModel& truth, const std::vector<int>& frames) {
+  std::vector<std::pair<int, MassProperties>> changed;
+  for (const int f : frames) {
+    MassProperties mp = truth.frames()[f].inertia;
+    mp.mass *= 1.5;
+    mp.com += Eigen::Vector3d(0.05, -0.05, 0.05);
+    mp.inertia_com *= 0.7;
+    changed.emplace_back(f, mp);
+  }
+  return withLinkInertias(truth, changed);
+}
+
+VectorXd trueColumns(const RobotModel& truth, const IdentificationProblem& problem) {
+  VectorXd phi(static_cast<Eigen::Index>(problem.columns.size()));
+  for (std::size_t k = 0; k < problem.columns.size(); ++k) {
+    const auto& [l, j] = problem.columns[k];
+    phi(static_cast<Eigen::Index>(k)) = inertialParameters(truth.frames()[problem.frames[l]].inertia)(j);
+  }
+  return phi;
+}
+
+TEST(Identify, RegressorTimesParametersIsTheDynamicsMomentum) {
+  // Y(q, dq, nu0) phi against Hb nu0 + Hbm dq (CRBA's base rows): any state, not only zero
+  // momentum. Both are sums of the same body momenta in different orders, so they agree to
+  // rounding: 1e-9 of the momentum scale (the sum of |body momentum|).
+  for (std::uint32_t seed = 1; seed <= 10; ++seed) {
+    const RobotModel model = loadUrdfString(test::randomRobot(seed).urdf, "random");
+    Workspace ws(model);
+    std::mt19937 rng(seed);
+    const VectorXd phi = bodyParameters(model);
+    for (int trial = 0; trial < 5; ++trial) {
+      const VectorXd q = randomVector(rng, model.numJoints());
+      const VectorXd dq = randomVector(rng, model.numJoints());
+      const Vector6d nu0 = randomVector(rng, 6);
+      forwardKinematics(model, ws, q);
+      Eigen::MatrixXd Y;
+      momentumRegressor(model, ws, nu0, dq, Y);
+      compositeInertias(model, ws);
+      baseInertiaRows(model, ws);
+      const Vector6d mu = totalMomentum(ws, nu0, dq);
+      double scale = 0.0;
+      for (int b = 0; b < model.numBodies(); ++b)
+        scale += (Y.middleCols<kInertialParameters>(kInertialParameters * b) *
+                  phi.segment<kInertialParameters>(kInertialParameters * b))
+                     .norm();
+      EXPECT_LE((Y * phi - mu).norm(), 1e-9 * scale) << "seed " << seed << " trial " << trial;
+    }
+  }
+}
+
+TEST(Identify, ZeroMomentumMotionIsInTheRegressorKernel) {
+  // nu0 = Jbm dq (zero momentum by gjm.hpp) makes Y phi vanish: the identification equation.
+  for (std::uint32_t seed = 11; seed <= 15; ++seed) {
+    const RobotModel model = loadUrdfString(test::randomRobot(seed).urdf, "random");
+    Workspace ws(model);
+    const VectorXd phi = bodyParameters(model);
+    for (const MotionSample& s : zeroMomentumRecord(model, seed, 5)) {
+      forwardKinematics(model, ws, s.q);
+      Eigen::MatrixXd Y;
+      momentumRegressor(model, ws, s.nu0, s.dq, Y);
+      double scale = 0.0;
+      for (int b = 0; b < model.numBodies(); ++b)
+        scale += (Y.middleCols<kInertialParameters>(kInertialParameters * b) *
+                  phi.segment<kInertialParameters>(kInertialParameters * b)).norm();
+      EXPECT_GT(scale, 1e-3);
+      EXPECT_LE((Y * phi).norm(), 1e-9 * scale) << "seed " << seed;
+    }
+  }
+}
+
+TEST(Identify, LinkParametersTransformedSumToTheLoadersMergedBody) {
+  // The loader merges fixed links by the parallel-axis theorem on mass properties
+  // (urdf_loader.cpp); sum_F T(X_BF) phi_F is the same merge done on parameters.
+  for (std::uint32_t seed = 21; seed <= 25; ++seed) {
+    const RobotModel model = loadUrdfString(test::randomRobot(seed, {6, 4, 2}).urdf, "random");
+    std::vector<InertialParameters> sum(static_cast<std::size_t>(model.numBodies()), InertialParameters::Zero());
+    for (const Frame& f : model.frames()) sum[static_cast<std::size_t>(f.body)] += parameterTransform(f.X_BF) * inertialParameters(f.inertia);
+    for (int b = 0; b < model.numBodies(); ++b) {
+      const InertialParameters phi = inertialParameters(model.body(b).inertia);
+      EXPECT_LE((sum[static_cast<std::size_t>(b)] - phi).norm(), 1e-12 * phi.norm()) << "seed " << seed << " body " << b;
+      // and the inverse map gives the mass properties back
+      const MassProperties back = massProperties(phi);
+      EXPECT_NEAR(back.mass, model.body(b).inertia.mass, 1e-12 * back.mass);
+      EXPECT_LE((back.com - model.body(b).inertia.com).norm(), 1e-12);
+      EXPECT_LE((back.inertia_com - model.body(b).inertia.inertia_com).norm(), 1e-10 * back.inertia_com.norm());
+    }
+  }
+}
+
+TEST(Identify, DependentColumnsAreTheCombinationsOfTheIdentifiableSet) {
+  // Every link of the robot unknown: the set is found on random states of seed 1; on states of
+  // another seed the dependent columns must still be W1 K (a structural fact, or K is wrong).
+  // The base mass stays known, so rank <= 10 nb - 1; with every link unknown some combinations
+  // are not separable (e.g. fixed links on one body), so rank < columns.
+  for (std::uint32_t seed = 31; seed <= 34; ++seed) {
+    const RobotModel model = loadUrdfString(test::randomRobot(seed, {5, 2, 1}).urdf, "random");
+    std::vector<int> all;
+    for (std::size_t f = 0; f < model.frames().size(); ++f)
+      if (model.frames()[f].inertia.mass > 0.0) all.push_back(static_cast<int>(f));
+    Workspace ws(model);
+    const IdentificationProblem problem = identificationProblem(model, all);
+    const IdentifiableSet set = identifiableSet(model, ws, problem);
+    EXPECT_LT(set.rank, static_cast<int>(problem.columns.size()));
+    EXPECT_GT(set.rank, 0);
+    const IdentifiableSet other = identifiableSet(model, ws, problem, 99);
+    EXPECT_EQ(other.rank, set.rank) << "the rank is structural, not a property of the states";
+    std::vector<MotionSample> fresh(20);
+    std::mt19937 rng(seed);
+    for (MotionSample& s : fresh) {
+      s.q = randomVector(rng, model.numJoints());
+      s.dq = randomVector(rng, model.numJoints());
+      s.nu0 = randomVector(rng, 6);
+    }
+    const StackedRegressor data = stackRegressor(model, ws, problem, fresh);
+    Eigen::MatrixXd W1(data.W.rows(), set.rank), W2(data.W.rows(), static_cast<Eigen::Index>(set.dependent.size()));
+    for (int i = 0; i < set.rank; ++i) W1.col(i) = data.W.col(set.independent[static_cast<std::size_t>(i)]);
+    for (std::size_t j = 0; j < set.dependent.size(); ++j) W2.col(static_cast<Eigen::Index>(j)) = data.W.col(set.dependent[j]);
+    EXPECT_LE((W2 - W1 * set.K).norm(), 1e-8 * data.W.norm()) << "seed " << seed;
+  }
+}
+
+TEST(Identify, OneRigidLinkIsFullyIdentifiable) {
+  // A rigid body moving with a generic twist shows all ten parameters in its momentum
+  // (P = m v + w x h, L = h x v + I w): a payload link has rank 10, the base (mass known) 9.
+  const RobotModel model = loadUrdfString(test::randomRobot(41).urdf, "random");
+  Workspace ws(model);
+  EXPECT_EQ(identifiableSet(model, ws, identificationProblem(model, {*model.findFrame("f1")})).rank, 10);
+  EXPECT_EQ(identifiableSet(model, ws, identificationProblem(model, {0})).rank, 9);
+}
+
+TEST(Identify, NoiseFreeRecordRecoversTheIdentifiableParametersExactly) {
+  // Record of the true robot; identification with a model whose unknown links are wrong. The
+  // identifiable combinations must come out as the truth's to 1e-8 relative (least squares of
+  // a consistent system: rounding times the condition number), whatever the wrong values.
+  for (std::uint32_t seed = 51; seed <= 58; ++seed) {
+    const RobotModel truth = loadUrdfString(test::randomRobot(seed).urdf, "random");
+    const std::vector<int> frames = unknownFrames(truth);
+    const RobotModel wrong = wrongModel(truth, frames);
+    Workspace ws(wrong);
+    const IdentificationProblem problem = identificationProblem(wrong, frames);
+    const IdentifiableSet set = identifiableSet(wrong, ws, problem);
+    const StackedRegressor data = stackRegressor(wrong, ws, problem, zeroMomentumRecord(truth, seed, 60));
+    const ParameterEstimate e = estimateParameters(set, problem, data);
+    ASSERT_EQ(e.data_rank, set.rank);
+    const VectorXd beta_true = baseParameters(set, trueColumns(truth, problem));
+    const VectorXd beta_wrong = baseParameters(set, problem.model_values);
+    EXPECT_GT((beta_wrong - beta_true).norm(), 1e-2 * beta_true.norm()) << "the start model must be wrong";
+    for (int i = 0; i < set.rank; ++i)
+      EXPECT_LE(std::abs(e.beta(i) - beta_true(i)), 1e-8 * std::max(std::abs(beta_true(i)), 1e-3 * beta_true.norm()))
+          << "seed " << seed << " " << combinationName(set, problem, i);
+    EXPECT_LE(e.sigma, 1e-9);
+  }
+}
+
+TEST(Identify, OnePercentNoiseErrorsLieWithinThreeSigmaInNinetyFivePercentOfRuns) {
+  // 50 seeds of one robot and record; white noise of 1 % of each channel's RMS on q, dq and
+  // the base twist (the measurements). The predicted sd comes from the residual and W1; at
+  // 1 % noise the errors-in-variables bias (~ noise^2) is small against it. A run passes when
+  // every identifiable combination is within 3 sd of the truth.
+  const RobotModel truth = loadUrdfString(test::randomRobot(61).urdf, "random");
+  const std::vector<int> frames = unknownFrames(truth);
+  const RobotModel wrong = wrongModel(truth, frames);
+  Workspace ws(wrong);
+  const IdentificationProblem problem = identificationProblem(wrong, frames);
+  const IdentifiableSet set = identifiableSet(wrong, ws, problem);
+  const VectorXd beta_true = baseParameters(set, trueColumns(truth, problem));
+  const std::vector<MotionSample> clean = zeroMomentumRecord(truth, 61, 100);
+  auto rms = [&](auto channel) {
+    double s = 0.0;
+    for (const MotionSample& m : clean) s += channel(m).squaredNorm();
+    return std::sqrt(s / static_cast<double>(clean.size() * channel(clean[0]).size()));
+  };
+  const double q_rms = rms([](const MotionSample& m) -> VectorXd { return m.q; });
+  const double dq_rms = rms([](const MotionSample& m) -> VectorXd { return m.dq; });
+  const double nu_rms = rms([](const MotionSample& m) -> VectorXd { return m.nu0; });
+  int passed = 0;
+  for (std::uint32_t seed = 1; seed <= 50; ++seed) {
+    std::mt19937 rng(seed);
+    std::vector<MotionSample> noisy = clean;
+    for (MotionSample& m : noisy) {
+      m.q += randomVector(rng, m.q.size(), 0.01 * q_rms);
+      m.dq += randomVector(rng, m.dq.size(), 0.01 * dq_rms);
+      m.nu0 += randomVector(rng, 6, 0.01 * nu_rms);
+    }
+    const ParameterEstimate e = estimateParameters(set, problem, stackRegressor(wrong, ws, problem, noisy));
+    ASSERT_EQ(e.data_rank, set.rank);
+    ASSERT_GT(e.beta_sd.minCoeff(), 0.0);
+    bool within = true;
+    for (int i = 0; i < set.rank; ++i) within = within && std::abs(e.beta(i) - beta_true(i)) <= 3.0 * e.beta_sd(i);
+    passed += within;
+  }
+  EXPECT_GE(passed, 48) << passed << " of 50 runs within 3 sigma";
+}
+
+TEST(Identify, DifferentiatedBasePoseGivesTheTwistToSecondOrder) {
+  // A base turning at the body rate w(t) = w0 + w1 t (integrated exactly enough by 200 RK4
+  // substeps per sample) and moving along p(t) = (t^2, sin t, 0.3 t): the twist from central
+  // differences of the pose against the closed form v_B = R^T p', w_B = w(t); the error must fall
+  // about 4x when the sample period halves (second order).
+  const Eigen::Vector3d w0(0.2, -0.1, 0.3), w1(0.05, 0.02, -0.04);
+  auto errors = [&](double dt) {
+    TrajectoryFile file;
+    file.has_base_pose = true;
+    Eigen::Quaterniond R = Eigen::Quaterniond::Identity();
+    const int n = static_cast<int>(std::round(2.0 / dt));
+    for (int k = 0; k <= n; ++k) {
+      TrajectorySample s;
+      s.t = k * dt;
+      s.q = s.dq = VectorXd::Zero(1);
+      s.p_IB = Eigen::Vector3d(s.t * s.t, std::sin(s.t), 0.3 * s.t);
+      s.q_IB = R;
+      file.trajectory.samples.push_back(s);
+      const int sub = 200;
+      for (int i = 0; i < sub; ++i) {  // midpoint rotation update: error O(h^3) per substep
+        const double t = s.t + (i + 0.5) * dt / sub;
+        const Eigen::Vector3d w = (w0 + w1 * t) * (dt / sub);
+        R = (R * Eigen::Quaterniond(Eigen::AngleAxisd(w.norm(), w.normalized()))).normalized();
+      }
+    }
+    const std::vector<MotionSample> m = motionSamples(file);
+    EXPECT_EQ(m.size(), file.trajectory.samples.size() - 2);
+    double ev = 0.0, ew = 0.0;
+    for (std::size_t k = 0; k < m.size(); ++k) {
+      const TrajectorySample& s = file.trajectory.samples[k + 1];
+      const Eigen::Vector3d v = s.q_IB.conjugate() * Eigen::Vector3d(2.0 * s.t, std::cos(s.t), 0.3);
+      ev = std::max(ev, (m[k].nu0.head<3>() - v).norm());
+      ew = std::max(ew, (m[k].nu0.tail<3>() - (w0 + w1 * s.t)).norm());
+    }
+    return std::make_pair(ev, ew);
+  };
+  const auto coarse = errors(0.02), fine = errors(0.01);
+  EXPECT_LT(coarse.first, 1e-3);
+  EXPECT_LT(coarse.second, 1e-3);
+  EXPECT_GT(coarse.first / fine.first, 3.0);
+  EXPECT_GT(coarse.second / fine.second, 3.0);
+}
+
+TEST(Identify, MeasurementNoiseHasTheRequestedSizeAndSeed) {
+  // 1 % of each channel's RMS: the sample sd of (noisy - clean) over 2000 samples is within 10 %
+  // of it (the sd of a sample sd is ~1/sqrt(2 N) = 1.6 %); the first sample is untouched; the
+  // same seed gives the same record, another seed another.
+  Trajectory clean;
+  std::mt19937 rng(5);
+  for (int k = 0; k < 2000; ++k) {
+    TrajectorySample s;
+    s.t = 0.01 * k;
+    s.q = randomVector(rng, 2);
+    s.dq = randomVector(rng, 2, 3.0);
+    s.v_B = randomVector(rng, 3, 0.1);
+    s.w_B = randomVector(rng, 3, 0.01);
+    clean.samples.push_back(s);
+  }
+  Trajectory a = clean, b = clean, c = clean;
+  addMeasurementNoise(a, 0.01, 7);
+  addMeasurementNoise(b, 0.01, 7);
+  addMeasurementNoise(c, 0.01, 8);
+  EXPECT_EQ(a.samples[0].q, clean.samples[0].q);
+  EXPECT_EQ(a.samples[0].dq, clean.samples[0].dq);
+  double sq = 0, sdq = 0, rq = 0, rdq = 0, sw = 0, rw = 0;
+  for (std::size_t k = 0; k < clean.samples.size(); ++k) {
+    rq += clean.samples[k].q(1) * clean.samples[k].q(1);
+    rdq += clean.samples[k].dq(0) * clean.samples[k].dq(0);
+    rw += clean.samples[k].w_B.squaredNorm();
+    if (k == 0) continue;
+    sq += std::pow(a.samples[k].q(1) - clean.samples[k].q(1), 2);
+    sdq += std::pow(a.samples[k].dq(0) - clean.samples[k].dq(0), 2);
+    sw += (a.samples[k].w_B - clean.samples[k].w_B).squaredNorm();
+  }
+  EXPECT_NEAR(std::sqrt(sq / rq), 0.01, 1e-3);
+  EXPECT_NEAR(std::sqrt(sdq / rdq), 0.01, 1e-3);
+  EXPECT_NEAR(std::sqrt(sw / rw), 0.01, 1e-3);
+  EXPECT_EQ(a.samples[100].dq, b.samples[100].dq);
+  EXPECT_NE(a.samples[100].dq, c.samples[100].dq);
+}
+
+// The digital-twin missions: the robot as believed (wrong payload) and as it is.
+std::string twinMission(const std::string& which) {
+  return std::string(RNSPLAN_SOURCE_DIR) + "/missions/digital-twin/servicer7-twin-" + which + ".json";
+}
+
+TEST(Identify, ExcitationDesignLowersTheConditionNumberWithinTheLimits) {
+  // The design against its own random start of the same length (the acceptance of issue 14):
+  // lower condition number, every sample within the position and velocity limits and
+  // collision-free (checked here again on the written samples), at rest at the start
+  // configuration at both ends.
+  const Mission mission = parseMissionFile(twinMission("believed"));
+  const MissionScene scene = loadMissionScene(mission);
+  const RobotModel& model = *scene.model;
+  Workspace ws(model);
+  const IdentificationProblem problem = identificationProblem(model, {*model.findFrame("payload")});
+  const IdentifiableSet set = identifiableSet(model, ws, problem);
+  ASSERT_EQ(set.rank, 10);
+  ExcitationSpec spec;
+  spec.q_start = scene.q_start;
+  spec.X_IB_start = scene.X_IB_start;
+  spec.r_IG = scene.r_IG;
+  for (int j = 0; j < model.numJoints(); ++j) {
+    spec.moving.push_back(model.jointName(j).rfind("arm_", 0) == 0);
+    spec.velocity_limit.push_back(model.jointBody(j).velocity_limit);
+  }
+  spec.acceleration_limit = mission.limits.joint_acceleration_rad_s2;
+  spec.duration_s = 10.0;
+  spec.evaluations = 150;
+  const ExcitationDesign d = designExcitation(model, *scene.world, problem, set, spec);
+  ASSERT_TRUE(d.feasible) << d.infeasibility;
+  EXPECT_LT(d.condition_number, d.random_condition_number);
+  const std::vector<TrajectorySample>& S = d.trajectory.samples;
+  EXPECT_NEAR(S.back().t, spec.duration_s, 1e-12);
+  EXPECT_LE((S.front().q - scene.q_start).norm(), 1e-12);
+  EXPECT_LE((S.back().q - scene.q_start).norm(), 1e-9);
+  EXPECT_EQ(S.back().dq.norm(), 0.0);
+  CollisionWorkspace cws(*scene.world);
+  for (const TrajectorySample& s : S) {
+    for (int j = 0; j < model.numJoints(); ++j) {
+      const Body& b = model.jointBody(j);
+      EXPECT_LE(s.q(j), b.upper);
+      EXPECT_GE(s.q(j), b.lower);
+      EXPECT_LE(std::abs(s.dq(j)), b.velocity_limit * (1 + 1e-9)) << model.jointName(j) << " at " << s.t;
+    }
+    Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
+    X_IB.linear() = s.q_IB.toRotationMatrix();
+    X_IB.translation() = s.p_IB;
+    EXPECT_FALSE(inCollision(*scene.world, cws, X_IB, s.q)) << "t = " << s.t;
+  }
+}
+
+}  // namespace
+}  // namespace rnsplan
