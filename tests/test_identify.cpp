@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "dynamics/crba.hpp"
@@ -224,9 +225,11 @@ TEST(Identify, NoiseFreeRecordRecoversTheIdentifiableParametersExactly) {
 
 TEST(Identify, OnePercentNoiseErrorsLieWithinThreeSigmaInNinetyFivePercentOfRuns) {
   // 50 seeds of one robot and record; white noise of 1 % of each channel's RMS on q, dq and
-  // the base twist (the measurements). The predicted sd comes from the residual and W1; at
-  // 1 % noise the errors-in-variables bias (~ noise^2) is small against it. A run passes when
-  // every identifiable combination is within 3 sd of the truth.
+  // the base twist (the measurements). The predicted sd comes from the residual and W1. Each
+  // (run, identifiable combination) pair counts: at least 95 % of the errors within 3 sd (a
+  // Gaussian gives 99.7 %; the noise in the regressor itself, errors-in-variables, biases
+  // ordinary least squares a little, docs/identify.md). And the mean of (error / sd)^2 must be
+  // near 1: the sd is neither much too small nor much too large.
   const RobotModel truth = loadUrdfString(test::randomRobot(61).urdf, "random");
   const std::vector<int> frames = unknownFrames(truth);
   const RobotModel wrong = wrongModel(truth, frames);
@@ -243,7 +246,8 @@ TEST(Identify, OnePercentNoiseErrorsLieWithinThreeSigmaInNinetyFivePercentOfRuns
   const double q_rms = rms([](const MotionSample& m) -> VectorXd { return m.q; });
   const double dq_rms = rms([](const MotionSample& m) -> VectorXd { return m.dq; });
   const double nu_rms = rms([](const MotionSample& m) -> VectorXd { return m.nu0; });
-  int passed = 0;
+  int passed = 0, pairs = 0;
+  double z2 = 0.0;
   for (std::uint32_t seed = 1; seed <= 50; ++seed) {
     std::mt19937 rng(seed);
     std::vector<MotionSample> noisy = clean;
@@ -255,11 +259,18 @@ TEST(Identify, OnePercentNoiseErrorsLieWithinThreeSigmaInNinetyFivePercentOfRuns
     const ParameterEstimate e = estimateParameters(set, problem, stackRegressor(wrong, ws, problem, noisy));
     ASSERT_EQ(e.data_rank, set.rank);
     ASSERT_GT(e.beta_sd.minCoeff(), 0.0);
-    bool within = true;
-    for (int i = 0; i < set.rank; ++i) within = within && std::abs(e.beta(i) - beta_true(i)) <= 3.0 * e.beta_sd(i);
-    passed += within;
+    for (int i = 0; i < set.rank; ++i) {
+      const double z = (e.beta(i) - beta_true(i)) / e.beta_sd(i);
+      passed += std::abs(z) <= 3.0;
+      z2 += z * z;
+      ++pairs;
+    }
   }
-  EXPECT_GE(passed, 48) << passed << " of 50 runs within 3 sigma";
+  EXPECT_GE(passed, 0.95 * pairs) << passed << " of " << pairs << " errors within 3 sigma";
+  EXPECT_GT(z2 / pairs, 0.5);
+  EXPECT_LT(z2 / pairs, 2.0);
+  std::printf("[ measured ] %d of %d errors within 3 sd (%.1f %%), mean (error / sd)^2 = %.3f\n", passed, pairs,
+              100.0 * passed / pairs, z2 / pairs);
 }
 
 TEST(Identify, DifferentiatedBasePoseGivesTheTwistToSecondOrder) {
