@@ -8,7 +8,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
 
 #include "dynamics/crba.hpp"
 #include "dynamics/free_floating.hpp"
@@ -403,6 +406,120 @@ TEST(Identify, ExcitationDesignLowersTheConditionNumberWithinTheLimits) {
     X_IB.translation() = s.p_IB;
     EXPECT_FALSE(inCollision(*scene.world, cws, X_IB, s.q)) << "t = " << s.t;
   }
+}
+
+std::string readText(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(IdentifyCli, TheDigitalTwinLoopRecoversThePayloadAndTheReplanIsReactionless) {
+  // missions/digital-twin (docs/identify.md), noise-free: the believed 15 kg payload plan turns
+  // the true robot's base (the attitude error simulate reports exceeds the tolerance); design ->
+  // simulate --record on the true robot -> identify gives the true payload (30 kg, URDF of the
+  // true robot) to 1e-6, and the re-plan with the written URDF keeps the true robot's attitude
+  // within 1e-6 rad (simulate exit 0).
+  test::TempDir dir("identify_loop");
+  const std::string out = dir.path().string();
+  const std::string believed = twinMission("believed"), truth = twinMission("true");
+  ASSERT_EQ(test::runCli("plan " + believed + " -q -o " + out + "/plan").exit_code, 0);
+  const test::CliRun wrong = test::runCli("simulate " + truth + " " + out + "/plan/trajectory.csv --json");
+  EXPECT_EQ(wrong.exit_code, 1) << wrong.output();
+  EXPECT_GT(nlohmann::json::parse(wrong.out)["attitude_error_rad_max"].get<double>(), 1e-3);
+
+  const test::CliRun design = test::runCli("identify " + believed + " --design --duration 10 -o " + out + "/design");
+  ASSERT_EQ(design.exit_code, 0) << design.output();
+  const test::CliRun record = test::runCli("simulate " + truth + " " + out + "/design/trajectory.csv --record " + out +
+                                           "/record.csv");
+  ASSERT_TRUE(std::filesystem::exists(out + "/record.csv")) << record.output();
+  const test::CliRun id = test::runCli("identify " + believed + " " + out + "/record.csv -o " + out + "/id");
+  ASSERT_EQ(id.exit_code, 0) << id.output();
+  const nlohmann::json report = nlohmann::json::parse(readText(out + "/id/identification.json"));
+  EXPECT_EQ(report["identifiable"], 10);
+  const RobotModel identified = loadUrdfFile(out + "/id/servicer7-payload.urdf");
+  const RobotModel real = loadUrdfFile(std::string(RNSPLAN_SOURCE_DIR) +
+                                       "/robots/servicer7-payload/servicer7-payload-true.urdf");
+  const InertialParameters phi = inertialParameters(identified.frames()[*identified.findFrame("payload")].inertia);
+  const InertialParameters phi_true = inertialParameters(real.frames()[*real.findFrame("payload")].inertia);
+  EXPECT_LE((phi - phi_true).norm(), 1e-6 * phi_true.norm()) << phi.transpose() << "\n" << phi_true.transpose();
+
+  std::string mission = readText(believed);
+  mission.replace(mission.find("../../robots/servicer7-payload/servicer7-payload.urdf"),
+                  std::string("../../robots/servicer7-payload/servicer7-payload.urdf").size(), "servicer7-payload.urdf");
+  std::ofstream(out + "/id/replan.json") << mission;
+  ASSERT_EQ(test::runCli("plan " + out + "/id/replan.json -q -o " + out + "/replan").exit_code, 0);
+  const test::CliRun right = test::runCli("simulate " + truth + " " + out + "/replan/trajectory.csv --json");
+  EXPECT_EQ(right.exit_code, 0) << right.output();
+  EXPECT_LT(nlohmann::json::parse(right.out)["attitude_error_rad_max"].get<double>(), 1e-6);
+}
+
+TEST(IdentifyCli, BadInputNamesTheFileThePlaceAndTheFix) {
+  test::TempDir dir("identify_bad");
+  const std::string believed = twinMission("believed");
+  const test::CliRun no_record = test::runCli("identify " + believed);
+  EXPECT_EQ(no_record.exit_code, 2);
+  EXPECT_NE(no_record.err.find("--design"), std::string::npos) << no_record.err;
+  const test::CliRun bad_link = test::runCli("identify " + believed + " --design --unknown payload,nolink -o " +
+                                             dir.path().string() + "/d");
+  EXPECT_EQ(bad_link.exit_code, 2);
+  EXPECT_NE(bad_link.err.find("--unknown: no link \"nolink\""), std::string::npos) << bad_link.err;
+  // A record without the base motion: identification from momentum needs it.
+  const std::string csv = dir.file("r.csv", "t,q.arm_j1,q.arm_j2,q.arm_j3,q.arm_j4,q.arm_j5,q.arm_j6,q.arm_j7,q.rw1,"
+                                            "q.rw2,q.rw3,dq.arm_j1,dq.arm_j2,dq.arm_j3,dq.arm_j4,dq.arm_j5,dq.arm_j6,"
+                                            "dq.arm_j7,dq.rw1,dq.rw2,dq.rw3\n0,0,0.2,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n"
+                                            "1,0,0.2,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n");
+  const test::CliRun no_base = test::runCli("identify " + believed + " " + csv + " -o " + dir.path().string() + "/i");
+  EXPECT_EQ(no_base.exit_code, 2);
+  EXPECT_NE(no_base.err.find(csv + ": line 1: a record needs the base motion"), std::string::npos) << no_base.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "i" / "identification.json"));
+  // The mission's identify block is checked against the robot.
+  std::string mission = readText(believed);
+  mission.replace(mission.find("[\"payload\"]"), 11, "[\"paylaod\"]");
+  mission.replace(mission.find("../../robots"), 12, std::string(RNSPLAN_SOURCE_DIR) + "/robots");
+  const std::string bad_mission = dir.file("m.json", mission);
+  const test::CliRun check = test::runCli("check " + bad_mission);
+  EXPECT_EQ(check.exit_code, 2);
+  EXPECT_NE(check.err.find("/identify/unknown_links/0: no link \"paylaod\""), std::string::npos) << check.err;
+}
+
+TEST(IdentifyCli, APlansOwnRecordGivesBackTheModelThatMadeIt) {
+  // The plan of the believed robot predicts its base pose by its own integration (an RNS
+  // motion: the base does not turn, but it translates with the arm, CoM fixed). Identified from
+  // that pose, differentiated (no twist columns), the payload is the believed one, 15 kg, to the
+  // O(dt^2) differentiation error (1e-3 relative).
+  test::TempDir dir("identify_rns");
+  const std::string out = dir.path().string();
+  const std::string believed = twinMission("believed");
+  ASSERT_EQ(test::runCli("plan " + believed + " -q -o " + out + "/plan").exit_code, 0);
+  const test::CliRun id = test::runCli("identify " + believed + " " + out + "/plan/trajectory.csv -o " + out + "/id");
+  EXPECT_EQ(id.exit_code, 0) << id.output();
+  const nlohmann::json report = nlohmann::json::parse(readText(out + "/id/identification.json"));
+  EXPECT_EQ(report["base_twist"], "differentiated from the base pose");
+  EXPECT_NEAR(report["links"][0]["mass_kg"].get<double>(), 15.0, 15e-3);
+}
+
+TEST(IdentifyCli, ARecordAtRestIsRefusedAsNotExciting) {
+  // Nothing moves: no row of the regressor carries information. Exit 1, a report that says so,
+  // no URDF.
+  test::TempDir dir("identify_rest");
+  std::string header = "t", row;
+  for (const char* prefix : {"q.", "dq."})
+    for (const char* j : {"arm_j1", "arm_j2", "arm_j3", "arm_j4", "arm_j5", "arm_j6", "arm_j7", "rw1", "rw2", "rw3"})
+      header += std::string(",") + prefix + j;
+  header += ",base.x,base.y,base.z,base.qw,base.qx,base.qy,base.qz\n";
+  for (int k = 0; k < 20; ++k) row += ",0";
+  std::string text = header;
+  for (int t = 0; t < 4; ++t) text += std::to_string(t) + row + ",0,0,0,1,0,0,0\n";
+  const std::string csv = dir.file("rest.csv", text);
+  const std::string out = dir.path().string() + "/id";
+  const test::CliRun id = test::runCli("identify " + twinMission("believed") + " " + csv + " -o " + out);
+  EXPECT_EQ(id.exit_code, 1) << id.output();
+  const nlohmann::json report = nlohmann::json::parse(readText(out + "/identification.json"));
+  EXPECT_FALSE(report["identified"].get<bool>());
+  EXPECT_EQ(report["data_rank"], 0);
+  EXPECT_FALSE(std::filesystem::exists(out + "/servicer7-payload.urdf"));
 }
 
 }  // namespace

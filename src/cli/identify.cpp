@@ -240,8 +240,8 @@ int runIdentify(const IdentifyOptions& opt) {
   std::string reason;
   if (!excited)
     reason = "the record excites " + std::to_string(e.data_rank) + " of the " + std::to_string(set.rank) +
-             " identifiable combinations: move the base more (RNS motion moves it not at all), e.g. with "
-             "`identify --design`";
+             " identifiable combinations: the motion does not move the unknown links in enough directions; "
+             "record an excitation from `identify --design`";
   else if (!consistent)
     reason = "an estimate is not physically consistent (see links); the record may be too short or too noisy";
   if (!reason.empty()) report["reason"] = reason;
@@ -300,8 +300,9 @@ void setupIdentify(CLI::App& app, int& exit_code) {
       "identification.json and, when identified, the robot's URDF with the links' new <inertial>\n"
       "into DIR. The record needs t, q.<joint>, dq.<joint> and the base pose base.x .. base.qz\n"
       "(`simulate --record` writes one); its base twist base.vx .. base.wz (base frame) is used\n"
-      "when present, else the pose is differentiated. The base must move: a reactionless (RNS)\n"
-      "motion shows nothing. Unknown links default to the mission's identify.unknown_links.\n"
+      "when present, else the pose is differentiated. The motion must move the unknown links in\n"
+      "enough directions: `identify --design` makes such a motion. Unknown links default to the\n"
+      "mission's identify.unknown_links.\n"
       "Exit: 0 identified; 1 not (the record does not excite every combination, or an estimate is\n"
       "not physical: the report says which); 2 invalid input; 4 DIR cannot be written.");
   sub->add_option("mission", opt->mission, "mission file (JSON, format 1): the robot and its start")->required();
