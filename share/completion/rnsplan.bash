@@ -5,26 +5,27 @@ _rnsplan() {
   prev=${COMP_WORDS[COMP_CWORD-1]}
   cmd=${COMP_WORDS[1]}
   if [[ $COMP_CWORD -eq 1 ]]; then
-    COMPREPLY=($(compgen -W "plan check inspect simulate regress --help --version" -- "$cur"))
+    COMPREPLY=($(compgen -W "plan check inspect simulate regress identify --help --version" -- "$cur"))
     return
   fi
   case $prev in
-    -o|--output|--junit|--bench-json) COMPREPLY=($(compgen -f -- "$cur")); return ;;
-    --seed|--time-limit|--dt|-j|--bench|--q|--step) return ;;
+    -o|--output|--junit|--bench-json|--record) COMPREPLY=($(compgen -f -- "$cur")); return ;;
+    --seed|--time-limit|--dt|-j|--bench|--q|--step|--servo|--noise|--noise-seed|--unknown|--duration|--harmonics|--evaluations) return ;;
   esac
   local opts
   case $cmd in
     plan) opts="-o --output --seed --time-limit --dt -q --quiet --help" ;;
     check) opts="--help" ;;
     inspect) opts="--q --frames --json --strict --help" ;;
-    simulate) opts="--json --step --help" ;;
+    simulate) opts="--json --step --servo --record --noise --noise-seed --help" ;;
+    identify) opts="--unknown -o --output --json --design --duration --harmonics --evaluations --seed --help" ;;
     regress) opts="-j --junit --bench --bench-json -o --help" ;;
   esac
   if [[ $cur == -* ]]; then
     COMPREPLY=($(compgen -W "$opts" -- "$cur"))
   elif [[ $cmd == inspect ]]; then
     COMPREPLY=($(compgen -f -X '!*.@(urdf|json)' -- "$cur") $(compgen -d -- "$cur"))
-  elif [[ $cmd == simulate && $COMP_CWORD -ge 3 ]]; then
+  elif [[ ($cmd == simulate || $cmd == identify) && $COMP_CWORD -ge 3 ]]; then
     COMPREPLY=($(compgen -f -X '!*.csv' -- "$cur") $(compgen -d -- "$cur"))
   else
     COMPREPLY=($(compgen -f -X '!*.json' -- "$cur") $(compgen -d -- "$cur"))

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -102,18 +103,16 @@ std::vector<Column> parseHeader(const std::string& header, const std::string& so
   if (!missing.empty())
     throw InputError(source, place(1), "missing column" + std::string(missing.size() > 1 ? "s " : " ") +
                                            joinNames(missing) + " (" + expectedText(joints) + ")");
-  std::vector<std::string> base_missing;
-  for (const char* b : kBaseColumns)
-    if (!seen[b]) base_missing.push_back(b);
-  if (!base_missing.empty() && base_missing.size() < 7)
-    throw InputError(source, place(1), "the base pose needs all seven base.* columns or none; missing " +
-                                           joinNames(base_missing));
-  std::vector<std::string> twist_missing;
-  for (const char* b : kTwistColumns)
-    if (!seen[b]) twist_missing.push_back(b);
-  if (!twist_missing.empty() && twist_missing.size() < 6)
-    throw InputError(source, place(1), "the base twist needs all six columns base.vx .. base.wz or none; missing " +
-                                           joinNames(twist_missing));
+  // A group of columns that comes whole or not at all.
+  const auto allOrNone = [&](const auto& group, const std::string& what) {
+    std::vector<std::string> absent;
+    for (const char* b : group)
+      if (!seen[b]) absent.push_back(b);
+    if (!absent.empty() && absent.size() < std::size(group))
+      throw InputError(source, place(1), what + " or none; missing " + joinNames(absent));
+  };
+  allOrNone(kBaseColumns, "the base pose needs all seven base.* columns");
+  allOrNone(kTwistColumns, "the base twist needs all six columns base.vx .. base.wz");
   return columns;
 }
 
