@@ -25,6 +25,7 @@
 #include "mission/mission.hpp"
 #include "planners/mission_planner.hpp"
 #include "model/urdf_loader.hpp"
+#include "model/urdf_writer.hpp"
 #include "random_robot.hpp"
 
 namespace rnsplan {
@@ -158,6 +159,38 @@ TEST(Identify, LinkParametersTransformedSumToTheLoadersMergedBody) {
       EXPECT_LE((back.com - model.body(b).inertia.com).norm(), 1e-12);
       EXPECT_LE((back.inertia_com - model.body(b).inertia.inertia_com).norm(), 1e-10 * back.inertia_com.norm());
     }
+  }
+}
+
+TEST(Identify, WrittenUrdfLoadsAsTheModelWithTheNewLinkInertias) {
+  // urdfWithLinkInertias edits the XML; the loader merges it again. The loaded model must be
+  // withLinkInertias' (a merge on parameters): bodies' mass properties to rounding of %.12g.
+  for (std::uint32_t seed = 71; seed <= 74; ++seed) {
+    const test::RandomRobot robot = test::randomRobot(seed);
+    const RobotModel model = loadUrdfString(robot.urdf, "random");
+    test::TempDir dir("identify_urdf");
+    const std::string path = dir.file("r.urdf", robot.urdf);
+    const std::vector<int> frames = unknownFrames(model);
+    std::vector<std::pair<int, MassProperties>> changed;
+    std::vector<std::pair<std::string, MassProperties>> named;
+    for (const int f : frames) {
+      MassProperties mp = model.frames()[f].inertia;
+      mp.mass *= 2.0;
+      mp.com += Eigen::Vector3d(0.1, 0.0, -0.1);
+      changed.emplace_back(f, mp);
+      named.emplace_back(model.frames()[f].name, mp);
+    }
+    const RobotModel expected = withLinkInertias(model, changed);
+    const RobotModel written = loadUrdfString(urdfWithLinkInertias(path, named, dir.path().string()), "written");
+    ASSERT_EQ(written.numBodies(), model.numBodies());
+    for (int b = 0; b < model.numBodies(); ++b) {
+      const MassProperties &x = written.body(b).inertia, &y = expected.body(b).inertia;
+      EXPECT_NEAR(x.mass, y.mass, 1e-10 * y.mass) << "seed " << seed << " body " << b;
+      EXPECT_LE((x.com - y.com).norm(), 1e-10);
+      EXPECT_LE((x.inertia_com - y.inertia_com).norm(), 1e-9 * y.inertia_com.norm());
+    }
+    EXPECT_NEAR(written.totalMass(), expected.totalMass(), 1e-9);
+    EXPECT_NE(written.totalMass(), model.totalMass());
   }
 }
 
