@@ -243,7 +243,11 @@ int runIdentify(const IdentifyOptions& opt) {
              " identifiable combinations: the motion does not move the unknown links in enough directions; "
              "record an excitation from `identify --design`";
   else if (!consistent)
-    reason = "an estimate is not physically consistent (see links); the record may be too short or too noisy";
+    reason = set.dependent.empty()
+                 ? "an estimate is not physically consistent (see links); the record may be too short or too noisy"
+                 : "an estimate is not physically consistent (see links): " + std::to_string(set.dependent.size()) +
+                       " parameters are determined only in combination and kept at the model's values; name fewer "
+                       "unknown links (a link on a joint next to another unknown one shares combinations with it)";
   if (!reason.empty()) report["reason"] = reason;
   report["urdf"] = identified ? nlohmann::json(robot_file) : nlohmann::json(nullptr);
 
@@ -267,6 +271,15 @@ int runIdentify(const IdentifyOptions& opt) {
     for (int i = 0; i < set.rank; ++i)
       std::printf("  %-40s %14.8g +- %-10.3g (model %.6g)\n", combinationName(set, problem, i).c_str(), e.beta(i),
                   e.beta_sd(i), beta_model(i));
+    const auto list = [](const nlohmann::json& names) {
+      std::string out;
+      for (const auto& n : names) out += (out.empty() ? "" : ", ") + n.get<std::string>();
+      return out;
+    };
+    if (!not_separable.empty())
+      std::printf("only in the combinations above (kept at the model's values): %s\n", list(not_separable).c_str());
+    if (!no_effect.empty())
+      std::printf("without effect on the momentum (not identifiable, kept): %s\n", list(no_effect).c_str());
     for (const LinkResult& r : links) {
       const MassProperties mp = massProperties(r.phi);
       std::printf("link %s: mass %.6g kg, com (%.6g, %.6g, %.6g) m, inertia about the com diag (%.6g, %.6g, %.6g) "
