@@ -108,6 +108,9 @@ int runDesign(const IdentifyOptions& opt, const Mission& mission) {
     spec.moving.push_back(!wheel);
     spec.velocity_limit.push_back(model.jointBody(j).velocity_limit * mission.limits.joint_velocity_scale);
   }
+  if (std::none_of(spec.moving.begin(), spec.moving.end(), [](bool m) { return m; }))
+    throw InputError(mission.source, "/robot/reaction_wheels",
+                     "every moving joint is a reaction wheel or locked: the excitation moves arm joints; unlock some");
   spec.acceleration_limit = mission.limits.joint_acceleration_rad_s2;
   spec.duration_s = opt.duration;
   spec.harmonics = opt.harmonics;

@@ -181,8 +181,9 @@ ExcitationDesign designExcitation(const RobotModel& model, const CollisionWorld&
   // The trajectory at dt, base attitude integrated sample to sample, base position from the CoM.
   Trajectory& tr = design.trajectory;
   tr.joint_names = model.jointNames();
-  tr.dt = spec.dt;
-  const int samples = static_cast<int>(std::round(spec.duration_s / spec.dt));
+  const int samples = std::max(2, static_cast<int>(std::round(spec.duration_s / spec.dt)));
+  const double dt = spec.duration_s / samples;
+  tr.dt = dt;
   Workspace ws(model);
   CollisionWorkspace cws(world);
   Eigen::Quaterniond q_IB(spec.X_IB_start.linear());
@@ -192,7 +193,7 @@ ExcitationDesign designExcitation(const RobotModel& model, const CollisionWorld&
   };
   design.feasible = true;
   for (int k = 0; k <= samples; ++k) {
-    const double t = k == samples ? spec.duration_s : k * spec.dt;
+    const double t = k == samples ? spec.duration_s : k * dt;
     if (k > 0) q_IB = integrateBaseAttitude(model, ws, path, tr.samples.back().t, t, 2, q_IB);
     TrajectorySample s;
     s.t = t;

@@ -36,7 +36,7 @@ struct ExcitationSpec {
   double acceleration_limit = 1.0;                          // rad/s^2 (m/s^2), every moving joint
   double duration_s = 20.0;                                 // T, one period
   int harmonics = 3;                                        // L
-  double dt = 0.01;                                         // sample period of the trajectory
+  double dt = 0.01;                                         // sample period (T / round(T / dt), >= 2 intervals)
   int grid = 40;                                            // regressor instants
   int evaluations = 300;                                    // optimizer budget (criterion evaluations)
   double position_margin = 0.05;                            // kept from every position limit, rad (m)
