@@ -24,6 +24,8 @@
 #include "identify/motion_record.hpp"
 #include "mission/mission.hpp"
 #include "planners/mission_planner.hpp"
+#include "planners/trajectory_simulation.hpp"
+#include "trajectory/csv_reader.hpp"
 #include "model/urdf_loader.hpp"
 #include "model/urdf_writer.hpp"
 #include "random_robot.hpp"
@@ -486,6 +488,31 @@ TEST(IdentifyCli, TheDigitalTwinLoopRecoversThePayloadAndTheReplanIsReactionless
   const test::CliRun right = test::runCli("simulate " + truth + " " + out + "/replan/trajectory.csv --json");
   EXPECT_EQ(right.exit_code, 0) << right.output();
   EXPECT_LT(nlohmann::json::parse(right.out)["attitude_error_rad_max"].get<double>(), 1e-6);
+}
+
+TEST(IdentifyCli, SimulatedRecordTwistIsTheDerivativeOfItsPose) {
+  // simulate's record carries the integrator's base twist and pose at the samples; the pose,
+  // differentiated (motionSamples without the twist), must give the same twist to O(dt^2):
+  // 1e-4 of the twist's peak at dt = 0.01 s on a 5 s excitation of the true twin.
+  test::TempDir dir("identify_record");
+  const std::string out = dir.path().string();
+  ASSERT_EQ(test::runCli("identify " + twinMission("believed") + " --design --duration 5 -o " + out).exit_code, 0);
+  const Mission mission = parseMissionFile(twinMission("true"));
+  const MissionScene scene = loadMissionScene(mission);
+  const TrajectoryFile file = readTrajectoryCsv(out + "/trajectory.csv", scene.model->jointNames());
+  const SimulationReport r = simulateTrajectory(mission, *scene.model, *scene.world, file, "design");
+  ASSERT_EQ(r.record.samples.size(), file.trajectory.samples.size());
+  TrajectoryFile with{r.record, true, true}, without{r.record, true, false};
+  const std::vector<MotionSample> a = motionSamples(with), b = motionSamples(without);
+  ASSERT_EQ(a.size(), b.size() + 2);
+  double peak = 0.0, err = 0.0;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    EXPECT_EQ(r.record.samples[k + 1].t, file.trajectory.samples[k + 1].t);
+    peak = std::max(peak, a[k + 1].nu0.norm());
+    err = std::max(err, (a[k + 1].nu0 - b[k].nu0).norm());
+  }
+  EXPECT_GT(peak, 1e-4) << "the excitation turns and moves the base";
+  EXPECT_LT(err, 1e-4 * peak);
 }
 
 TEST(IdentifyCli, BadInputNamesTheFileThePlaceAndTheFix) {
