@@ -196,6 +196,29 @@ TEST(Identify, WrittenUrdfLoadsAsTheModelWithTheNewLinkInertias) {
   }
 }
 
+TEST(Identify, MassPropertySdFollowsFromTheParameterCovariance) {
+  // Closed forms of first-order propagation: a variance s^2 on m alone gives sd(m) = s and
+  // sd(c_i) = |h_i| s / m^2 (c = h / m); one on h_x alone gives sd(c_x) = s / m and, for the
+  // inertia about the com I_c = I - (|h|^2 1 - h h^T) / m, sd(I_c,yy) = sd(I_c,zz) = 2 |h_x| s / m.
+  MassProperties mp{4.0, Eigen::Vector3d(0.3, -0.2, 0.1), Eigen::Vector3d(0.5, 0.6, 0.7).asDiagonal()};
+  const InertialParameters phi = inertialParameters(mp);
+  const double s = 1e-3;
+  ParameterTransform cov = ParameterTransform::Zero();
+  cov(0, 0) = s * s;
+  MassPropertiesSd sd = massPropertiesSd(phi, cov);
+  EXPECT_NEAR(sd.mass, s, 1e-12);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(sd.com(i), std::abs(phi(1 + i)) * s / (mp.mass * mp.mass), 1e-9 * s);
+  cov.setZero();
+  cov(1, 1) = s * s;
+  sd = massPropertiesSd(phi, cov);
+  EXPECT_NEAR(sd.mass, 0.0, 1e-15);
+  EXPECT_NEAR(sd.com.x(), s / mp.mass, 1e-9 * s);
+  EXPECT_NEAR(sd.com.y(), 0.0, 1e-9 * s);
+  EXPECT_NEAR(sd.inertia_com(1, 1), 2.0 * std::abs(phi(1)) * s / mp.mass, 1e-8 * s);
+  EXPECT_NEAR(sd.inertia_com(2, 2), 2.0 * std::abs(phi(1)) * s / mp.mass, 1e-8 * s);
+  EXPECT_NEAR(sd.inertia_com(0, 0), 0.0, 1e-8 * s);
+}
+
 TEST(Identify, DependentColumnsAreTheCombinationsOfTheIdentifiableSet) {
   // Every link of the robot unknown: the set is found on random states of seed 1; on states of
   // another seed the dependent columns must still be W1 K (a structural fact, or K is wrong).

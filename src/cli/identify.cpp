@@ -45,6 +45,8 @@ struct LinkResult {
   InertialParameters phi = InertialParameters::Zero();
   InertialParameters model_phi = InertialParameters::Zero();
   std::vector<bool> from_model;  // per parameter: a dependent column left at the model's value
+  ParameterTransform covariance = ParameterTransform::Zero();  // of the ten parameters
+  MassPropertiesSd sd;
   std::string inconsistency;     // empty when physically consistent
 };
 
@@ -183,6 +185,7 @@ int runIdentify(const IdentifyOptions& opt) {
   const ParameterEstimate e = estimateParameters(set, problem, data);
   const bool excited = e.data_rank == set.rank && data.W.rows() > set.rank;
 
+  const Eigen::MatrixXd covariance = parameterCovariance(set, e);
   std::vector<LinkResult> links;
   for (std::size_t l = 0; l < frames.size(); ++l) {
     LinkResult r;
@@ -195,7 +198,11 @@ int runIdentify(const IdentifyOptions& opt) {
       const int j = problem.columns[k].second;
       r.phi(j) = e.phi(static_cast<Eigen::Index>(k));
       r.from_model[j] = std::find(set.dependent.begin(), set.dependent.end(), static_cast<int>(k)) != set.dependent.end();
+      for (std::size_t k2 = 0; k2 < problem.columns.size(); ++k2)
+        if (problem.columns[k2].first == static_cast<int>(l))
+          r.covariance(j, problem.columns[k2].second) = covariance(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k2));
     }
+    if (excited) r.sd = massPropertiesSd(r.phi, r.covariance);
     r.inconsistency = physicalConsistency(r.phi);
     links.push_back(std::move(r));
   }
@@ -233,6 +240,15 @@ int runIdentify(const IdentifyOptions& opt) {
   for (const LinkResult& r : links) {
     nlohmann::json j = massJson(r.phi);
     j["name"] = r.name;
+    const Eigen::Matrix3d& I = r.sd.inertia_com;
+    j["sd"] = {{"mass_kg", r.sd.mass},
+               {"com_m", {r.sd.com.x(), r.sd.com.y(), r.sd.com.z()}},
+               {"inertia_com_kg_m2",
+                {{"ixx", I(0, 0)}, {"iyy", I(1, 1)}, {"izz", I(2, 2)}, {"ixy", I(0, 1)}, {"ixz", I(0, 2)}, {"iyz", I(1, 2)}}}};
+    nlohmann::json kept = nlohmann::json::array();
+    for (int k = 0; k < kInertialParameters; ++k)
+      if (r.from_model[static_cast<std::size_t>(k)]) kept.push_back(inertialParameterName(k));
+    j["kept_at_model_values"] = kept;
     j["model"] = massJson(r.model_phi);
     j["consistent"] = r.inconsistency.empty();
     if (!r.inconsistency.empty()) j["inconsistency"] = r.inconsistency;
@@ -285,10 +301,12 @@ int runIdentify(const IdentifyOptions& opt) {
       std::printf("without effect on the momentum (not identifiable, kept): %s\n", list(no_effect).c_str());
     for (const LinkResult& r : links) {
       const MassProperties mp = massProperties(r.phi);
-      std::printf("link %s: mass %.6g kg, com (%.6g, %.6g, %.6g) m, inertia about the com diag (%.6g, %.6g, %.6g) "
-                  "kg m^2%s\n",
-                  r.name.c_str(), r.phi(0), mp.com.x(), mp.com.y(), mp.com.z(), mp.inertia_com(0, 0),
-                  mp.inertia_com(1, 1), mp.inertia_com(2, 2),
+      const MassPropertiesSd& sd = r.sd;
+      std::printf("link %s: mass %.6g +- %.2g kg, com (%.6g, %.6g, %.6g) +- (%.2g, %.2g, %.2g) m,\n"
+                  "             inertia about the com diag (%.6g, %.6g, %.6g) +- (%.2g, %.2g, %.2g) kg m^2%s\n",
+                  r.name.c_str(), r.phi(0), sd.mass, mp.com.x(), mp.com.y(), mp.com.z(), sd.com.x(), sd.com.y(),
+                  sd.com.z(), mp.inertia_com(0, 0), mp.inertia_com(1, 1), mp.inertia_com(2, 2), sd.inertia_com(0, 0),
+                  sd.inertia_com(1, 1), sd.inertia_com(2, 2),
                   r.inconsistency.empty() ? "" : ("; NOT CONSISTENT: " + r.inconsistency).c_str());
     }
     if (identified)

@@ -183,10 +183,13 @@ ParameterEstimate estimateParameters(const IdentifiableSet& set, const Identific
   e.residual_rms = e.rows > 0 ? residual.norm() / std::sqrt(static_cast<double>(e.rows)) : 0.0;
   // (W1^T W1)^-1 = D^-1 P R^-1 R^-T P^T D^-1 from the scaled QR W1 D^-1 P = Q R.
   const Eigen::MatrixXd Rinv = R.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(r, r));
-  const Eigen::VectorXd row_norms = Rinv.rowwise().norm();
-  e.beta_sd.resize(r);
-  for (int i = 0; i < r; ++i) e.beta_sd(qr.colsPermutation().indices()(i)) = e.sigma * row_norms(i);
-  e.beta_sd = e.beta_sd.cwiseQuotient(d);
+  const Eigen::MatrixXd cov_permuted = Rinv * Rinv.transpose();
+  const auto& perm = qr.colsPermutation().indices();
+  e.beta_cov.resize(r, r);
+  for (int i = 0; i < r; ++i)
+    for (int j = 0; j < r; ++j)
+      e.beta_cov(perm(i), perm(j)) = e.sigma * e.sigma * cov_permuted(i, j) / (d(perm(i)) * d(perm(j)));
+  e.beta_sd = e.beta_cov.diagonal().cwiseSqrt();
   e.phi = problem.model_values;
   for (int i = 0; i < r; ++i) {
     double v = e.beta(i);
@@ -195,6 +198,42 @@ ParameterEstimate estimateParameters(const IdentifiableSet& set, const Identific
     e.phi(set.independent[static_cast<std::size_t>(i)]) = v;
   }
   return e;
+}
+
+Eigen::MatrixXd parameterCovariance(const IdentifiableSet& set, const ParameterEstimate& e) {
+  const Eigen::Index c = e.phi.size();
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(c, c);
+  for (int i = 0; i < set.rank; ++i)
+    for (int j = 0; j < set.rank; ++j)
+      cov(set.independent[static_cast<std::size_t>(i)], set.independent[static_cast<std::size_t>(j)]) = e.beta_cov(i, j);
+  return cov;
+}
+
+MassPropertiesSd massPropertiesSd(const InertialParameters& phi, const ParameterTransform& covariance) {
+  // J (13 x 10): d(mass, com, inertia_com (row-major 3 x 3)) / d phi.
+  const auto flat = [](const InertialParameters& p) {
+    const MassProperties mp = massProperties(p);
+    Eigen::Matrix<double, 13, 1> v;
+    v(0) = p(0);
+    v.segment<3>(1) = mp.com;
+    for (int r = 0; r < 3; ++r) v.segment<3>(4 + 3 * r) = mp.inertia_com.row(r).transpose();
+    return v;
+  };
+  Eigen::Matrix<double, 13, kInertialParameters> J;
+  const double scale = std::max(phi.cwiseAbs().maxCoeff(), 1e-12);
+  for (int k = 0; k < kInertialParameters; ++k) {
+    const double h = 1e-6 * scale;
+    InertialParameters plus = phi, minus = phi;
+    plus(k) += h;
+    minus(k) -= h;
+    J.col(k) = (flat(plus) - flat(minus)) / (2.0 * h);
+  }
+  const Eigen::Matrix<double, 13, 1> var = (J * covariance * J.transpose()).diagonal().cwiseMax(0.0);
+  MassPropertiesSd sd;
+  sd.mass = std::sqrt(var(0));
+  sd.com = var.segment<3>(1).cwiseSqrt();
+  for (int r = 0; r < 3; ++r) sd.inertia_com.row(r) = var.segment<3>(4 + 3 * r).cwiseSqrt().transpose();
+  return sd;
 }
 
 std::string physicalConsistency(const InertialParameters& phi) {

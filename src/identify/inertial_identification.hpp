@@ -82,6 +82,7 @@ std::string combinationName(const IdentifiableSet& set, const IdentificationProb
 
 struct ParameterEstimate {
   Eigen::VectorXd beta, beta_sd;  // per identifiable combination
+  Eigen::MatrixXd beta_cov;       // their covariance sigma^2 (W_1^T W_1)^-1 (beta_sd its diagonal's root)
   Eigen::VectorXd phi;            // per problem column: phi_2 at the model's values, phi_1 = beta - K phi_2
   int rows = 0;
   int data_rank = 0;              // rank of the record's W_1 (== set.rank when the record excites all)
@@ -94,6 +95,20 @@ struct ParameterEstimate {
 // combination: beta and beta_sd are then not meaningful (the caller refuses the record).
 ParameterEstimate estimateParameters(const IdentifiableSet& set, const IdentificationProblem& problem,
                                      const StackedRegressor& data);
+
+// Covariance of the problem's columns of e.phi (phi_1 = beta - K phi_2, the dependent phi_2
+// fixed at the model's values: their rows and columns are zero).
+Eigen::MatrixXd parameterCovariance(const IdentifiableSet& set, const ParameterEstimate& e);
+
+// Standard deviations of one link's mass, com and inertia about the com (massProperties of phi)
+// from the covariance of its ten parameters, to first order (the Jacobian of massProperties by
+// central differences, steps 1e-6 of each parameter's scale).
+struct MassPropertiesSd {
+  double mass = 0.0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia_com = Eigen::Matrix3d::Zero();
+};
+MassPropertiesSd massPropertiesSd(const InertialParameters& phi, const ParameterTransform& covariance);
 
 // Condition number of W_1 (unit-norm columns) of a stacked regressor: the excitation measure.
 double regressorConditionNumber(const IdentifiableSet& set, const StackedRegressor& data);
