@@ -337,6 +337,11 @@ void setupIdentify(CLI::App& app, int& exit_code) {
       "when present, else the pose is differentiated. The motion must move the unknown links in\n"
       "enough directions: `identify --design` makes such a motion. Unknown links default to the\n"
       "mission's identify.unknown_links.\n"
+      "Example (the digital twin of docs/identify.md: design, record on the true robot, identify):\n"
+      "  rnsplan identify missions/digital-twin/servicer7-twin-believed.json --design -o out/d\n"
+      "  rnsplan simulate missions/digital-twin/servicer7-twin-true.json out/d/trajectory.csv \\\n"
+      "      --record out/record.csv --noise 0.0001\n"
+      "  rnsplan identify missions/digital-twin/servicer7-twin-believed.json out/record.csv -o out/id\n"
       "Exit: 0 identified; 1 not (the record does not excite every combination, or an estimate is\n"
       "not physical: the report says which); 2 invalid input; 4 DIR cannot be written.");
   sub->add_option("mission", opt->mission, "mission file (JSON, format 1): the robot and its start")->required();
