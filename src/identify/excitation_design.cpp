@@ -126,6 +126,7 @@ class Criterion {
     return v;
   }
 
+ private:
   const RobotModel& model_;
   const CollisionWorld& world_;
   const IdentificationProblem& problem_;
