@@ -80,6 +80,8 @@ void printSummary(const MissionPlan& plan, const std::string& dir, std::size_t p
 int runPlan(const PlanCliOptions& opt) {
   pollInterrupts();
   Mission mission = parseMissionFile(opt.mission);
+  if (mission.tasks.empty())
+    throw InputError(opt.mission, "/tasks", "none: a mission with only a \"control\" section is run by `rnsplan control`");
   if (opt.seed) mission.planner.seed = *opt.seed;
   if (opt.time_limit) mission.planner.time_limit_s = *opt.time_limit;
   if (opt.dt) mission.output.dt = *opt.dt;

@@ -1,7 +1,8 @@
 // `rnsplan regress PATH... [-j N] [--junit FILE] [--bench K [--bench-json FILE]] [-o DIR]`: the
 // scenario regression suite and the planning benchmark. Finds the mission files (files named
 // directly; folders searched recursively), plans each one in a child process `rnsplan plan`
-// (this executable again, through /proc/self/exe), at most N at once, and checks the mission's
+// (this executable again, through /proc/self/exe; `rnsplan control` for a mission with a
+// "control" section), at most N at once, and checks the mission's
 // `expect` block against the child's report.json. Child processes, not threads: OMPL seeds one
 // process-global RNG, so only separate processes keep parallel runs deterministic, and a crash
 // stays contained in its own mission. With --bench K every mission is planned K times with seeds
@@ -260,9 +261,11 @@ std::vector<RunResult> runAll(const std::vector<MissionFile>& missions, const st
 
       std::string mission = missions[run.mission].path.string();
       if (mission.front() == '-') mission = "./" + mission;  // not an option to the child
-      std::vector<std::string> args{"rnsplan", "plan", mission, "-o", run.dir.string(), "--quiet"};
-      if (run.seed) args.insert(args.end(), {"--seed", std::to_string(*run.seed)});
-      if (run.time_limit) {
+      // A flexible-base control mission runs `rnsplan control` (no search: no seed, no time limit).
+      const bool control = missions[run.mission].mission && missions[run.mission].mission->control;
+      std::vector<std::string> args{"rnsplan", control ? "control" : "plan", mission, "-o", run.dir.string(), "--quiet"};
+      if (run.seed && !control) args.insert(args.end(), {"--seed", std::to_string(*run.seed)});
+      if (run.time_limit && !control) {
         char limit[32];
         std::snprintf(limit, sizeof limit, "%.17g", *run.time_limit);
         args.insert(args.end(), {"--time-limit", limit});
@@ -325,6 +328,8 @@ struct Metrics {
   double wheel_torque_fraction = 0.0;
   double position_error_m = 0.0;
   double orientation_error_rad = 0.0;
+  double reaction_ratio = 0.0;              // rnsplan control's report
+  double reaction_ratio_model_error = 0.0;
 };
 
 double number(const json& j, const char* key, double if_null) {
@@ -350,6 +355,8 @@ Metrics metricsOf(const json& report) {
   m.wheel_torque_fraction = number(report, "wheel_torque_fraction_max", nan);
   m.position_error_m = number(report, "task_position_error_m_max", nan);
   m.orientation_error_rad = number(report, "task_orientation_error_rad_max", nan);
+  m.reaction_ratio = number(report, "reaction_ratio", nan);
+  m.reaction_ratio_model_error = number(report, "reaction_ratio_model_error", nan);
   return m;
 }
 
@@ -389,6 +396,8 @@ std::vector<std::string> unmetExpectations(const Mission::Expect& e, const Metri
   atMost("planning_time_s_max", e.planning_time_s_max, m.planning_time_s);
   atMost("task_position_error_m_max", e.task_position_error_m_max, m.position_error_m);
   atMost("task_orientation_error_rad_max", e.task_orientation_error_rad_max, m.orientation_error_rad);
+  atMost("reaction_ratio_max", e.reaction_ratio_max, m.reaction_ratio);
+  atMost("reaction_ratio_model_error_max", e.reaction_ratio_model_error_max, m.reaction_ratio_model_error);
   return unmet;
 }
 
@@ -772,7 +781,8 @@ void setupRegress(CLI::App& app, int& exit_code) {
       "Scenario regression: plan every mission file found and check its \"expect\" block.\n"
       "PATHs are mission files or folders, searched recursively for *.json files whose top-level\n"
       "object has \"rnsplan\": 1 (other JSON is skipped). Each mission is planned by a child\n"
-      "`rnsplan plan` (at most N at once; results do not depend on N). Prints a table, one row\n"
+      "`rnsplan plan` (a mission with a \"control\" section: `rnsplan control`; at most N at once;\n"
+      "results do not depend on N). Prints a table, one row\n"
       "per mission, PASS or FAIL with the unmet expectations.\n"
       "With --bench K: plans each mission K times with seeds 1..K and prints success rate,\n"
       "median and 90th-percentile planning time, median attitude error and path duration.\n"

@@ -102,6 +102,8 @@ void printReport(const Mission& mission, const std::string& csv, const Simulatio
 
 int runSimulate(const SimulateOptions& opt) {
   Mission mission = parseMissionFile(opt.mission);
+  if (mission.tasks.empty())
+    throw InputError(opt.mission, "/tasks", "none: a mission with only a \"control\" section is run by `rnsplan control`");
   const MissionScene scene = loadMissionScene(mission);
   wrapContinuousJointGoals(mission, *scene.model);  // as plan does (its notes are plan's to show)
   TrajectoryFile file = readTrajectoryCsv(opt.trajectory, scene.model->jointNames());

@@ -498,10 +498,108 @@ Mission::Planner parsePlanner(const Reader& r, const json& j, const std::string&
   return planner;
 }
 
+// /base: {"flexible": {"coordinates": [...], "stiffness": [...], "damping": [...]}}.
+Mission::FlexibleBase parseBase(const Reader& r, const json& j, const std::string& p) {
+  r.object(j, p, {"flexible"});
+  const std::string pf = child(p, "flexible");
+  const json& f = r.require(j, p, "flexible", "{\"coordinates\": [...], \"stiffness\": [...], \"damping\": [...]}");
+  r.object(f, pf, {"coordinates", "stiffness", "damping"});
+  Mission::FlexibleBase base;
+  const std::string pc = child(pf, "coordinates");
+  base.coordinates = r.names(r.require(f, pf, "coordinates", "base coordinates on springs, e.g. [\"roll\", \"pitch\"]"),
+                             pc, "base coordinate", true);
+  const std::vector<std::string> allowed{"x", "y", "z", "roll", "pitch", "yaw"};
+  for (std::size_t i = 0; i < base.coordinates.size(); ++i) r.choice(json(base.coordinates[i]), child(pc, i), allowed);
+  const auto numbers = [&](const char* key, const NumberRange& range, std::vector<double>& out) {
+    const std::string pk = child(pf, key);
+    const json& v = r.require(f, pf, key, std::string("one number per coordinate, ") + range.unit);
+    if (!v.is_array() || v.size() != base.coordinates.size())
+      r.fail(pk, "expected an array of " + std::to_string(base.coordinates.size()) + " numbers (" + range.unit +
+                     "), one per coordinate, got " + describe(v) + (v.is_array() ? " of " + std::to_string(v.size()) : ""));
+    for (std::size_t i = 0; i < v.size(); ++i) out.push_back(r.inRange(v[i], child(pk, i), range));
+  };
+  numbers("stiffness", limits::kBaseStiffness, base.stiffness);
+  numbers("damping", limits::kBaseDamping, base.damping);
+  return base;
+}
+
+Mission::Control parseControl(const Reader& r, const json& j, const std::string& p) {
+  r.object(j, p, {"compensators", "motion", "gains", "compensating_rate", "duration_s", "step_s", "phases_s",
+                  "model_error", "condition_warning"});
+  Mission::Control c;
+  c.compensators = r.names(r.require(j, p, "compensators", "the joints that null the base reaction"),
+                           child(p, "compensators"), "joint name", true);
+  const std::string pm = child(p, "motion");
+  const json& m = r.require(j, p, "motion", "{\"spline\": {\"joints\": {...}, \"duration_s\": T}}");
+  r.object(m, pm, {"spline"});
+  const std::string ps = child(pm, "spline");
+  const json& s = r.require(m, pm, "spline", "a third-order spline of some driven joints");
+  r.object(s, ps, {"joints", "start_s", "duration_s"});
+  c.motion = r.joints(r.require(s, ps, "joints", "joint -> displacement, rad (m)"), child(ps, "joints"), true);
+  if (const json* v = Reader::find(s, "start_s")) c.motion_start_s = r.nonNegative(*v, child(ps, "start_s"), "s");
+  c.motion_duration_s = r.inRange(r.require(s, ps, "duration_s", "s"), child(ps, "duration_s"), limits::kControlDuration);
+  const std::string pg = child(p, "gains");
+  const json& g = r.require(j, p, "gains", "{\"kp\": {joint: N m/rad, ...}, \"damping_ratio\": 0.7}");
+  r.object(g, pg, {"kp", "kd", "damping_ratio"});
+  const std::string pk = child(pg, "kp");
+  const json& kp = r.require(g, pg, "kp", "a P gain for every moving joint, N m/rad (N/m)");
+  if (!kp.is_object()) r.fail(pk, "expected an object of joint name -> P gain (N m/rad), got " + describe(kp));
+  for (const auto& item : kp.items()) c.kp[item.key()] = r.inRange(item.value(), child(pk, item.key()), limits::kControlGain);
+  if (const json* v = Reader::find(g, "damping_ratio")) c.damping_ratio = r.positive(*v, child(pg, "damping_ratio"), "");
+  if (const json* v = Reader::find(g, "kd")) {
+    const std::string pd = child(pg, "kd");
+    if (!v->is_object()) r.fail(pd, "expected an object of joint name -> D gain (N m s/rad), got " + describe(*v));
+    for (const auto& item : v->items()) {
+      c.kd[item.key()] = r.nonNegative(item.value(), child(pd, item.key()), "N m s/rad (N s/m)");
+      if (c.kd[item.key()] > limits::kControlGain.hi) r.fail(child(pd, item.key()), outOfRange(c.kd[item.key()], limits::kControlGain));
+    }
+  }
+  if (const json* v = Reader::find(j, "compensating_rate"))
+    c.rns_rate = r.choice(*v, child(p, "compensating_rate"), {"rns", "zero"}) == 0;
+  if (const json* v = Reader::find(j, "duration_s"))
+    c.duration_s = r.inRange(*v, child(p, "duration_s"), limits::kControlDuration);
+  if (!(c.duration_s > c.motion_start_s + c.motion_duration_s))
+    r.fail(child(p, "duration_s"), shortNumber(c.duration_s) + " s ends before the motion does (at " +
+                                       shortNumber(c.motion_start_s + c.motion_duration_s) +
+                                       " s); simulate past it to see the settling");
+  if (const json* v = Reader::find(j, "step_s")) c.step_s = r.inRange(*v, child(p, "step_s"), limits::kControlStep);
+  if (c.duration_s / c.step_s > limits::kMaxControlSteps)
+    r.fail(child(p, "step_s"), shortNumber(c.duration_s) + " s at a step of " + shortNumber(c.step_s) + " s is " +
+                                   shortNumber(c.duration_s / c.step_s) + " RK4 steps; at most " +
+                                   shortNumber(limits::kMaxControlSteps) + " (a larger step or a shorter duration)");
+  if (const json* v = Reader::find(j, "phases_s")) {
+    const std::string pp = child(p, "phases_s");
+    if (!v->is_array() || v->empty()) r.fail(pp, "expected a non-empty array of phase end times (s), got " + describe(*v));
+    for (std::size_t i = 0; i < v->size(); ++i) {
+      const double t = r.positive((*v)[i], child(pp, i), "s");
+      if ((!c.phases_s.empty() && t <= c.phases_s.back()) || t > c.duration_s)
+        r.fail(child(pp, i), "phase ends must increase and lie within duration_s (" + shortNumber(c.duration_s) + " s)");
+      c.phases_s.push_back(t);
+    }
+  } else {
+    c.phases_s = {c.motion_start_s + 0.5 * c.motion_duration_s, c.motion_start_s + c.motion_duration_s};
+  }
+  if (const json* v = Reader::find(j, "model_error")) {
+    const std::string pe = child(p, "model_error");
+    r.object(*v, pe, {"mass_fraction"});
+    if (const json* f = Reader::find(*v, "mass_fraction")) {
+      c.model_error_mass_fraction = r.nonNegative(*f, child(pe, "mass_fraction"), "fraction of each link's mass");
+      if (c.model_error_mass_fraction >= 0.9)
+        r.fail(child(pe, "mass_fraction"), "must be below 0.9 (a link of -90 % mass is no model error)");
+    }
+  }
+  if (const json* v = Reader::find(j, "condition_warning")) {
+    c.condition_warning = r.finite(*v, child(p, "condition_warning"), "");
+    if (c.condition_warning < 1.0) r.fail(child(p, "condition_warning"), "a condition number is at least 1");
+  }
+  return c;
+}
+
 Mission::Expect parseExpect(const Reader& r, const json& j, const std::string& p) {
   r.object(j, p, {"solved", "attitude_error_rad_max", "clearance_m_min", "duration_s_max",
                   "wheel_speed_fraction_max", "wheel_torque_fraction_max", "planning_time_s_max",
-                  "task_position_error_m_max", "task_orientation_error_rad_max"});
+                  "task_position_error_m_max", "task_orientation_error_rad_max", "reaction_ratio_max",
+                  "reaction_ratio_model_error_max"});
   Mission::Expect e;
   if (const json* v = Reader::find(j, "solved")) e.solved = r.boolean(*v, child(p, "solved"));
   struct Bound {
@@ -517,7 +615,10 @@ Mission::Expect parseExpect(const Reader& r, const json& j, const std::string& p
       {"wheel_torque_fraction_max", &e.wheel_torque_fraction_max, "peak |torque| / limit"},
       {"planning_time_s_max", &e.planning_time_s_max, "s"},
       {"task_position_error_m_max", &e.task_position_error_m_max, "m"},
-      {"task_orientation_error_rad_max", &e.task_orientation_error_rad_max, "rad"}};
+      {"task_orientation_error_rad_max", &e.task_orientation_error_rad_max, "rad"},
+      {"reaction_ratio_max", &e.reaction_ratio_max, "peak reaction with / without compensation"},
+      {"reaction_ratio_model_error_max", &e.reaction_ratio_model_error_max,
+       "peak reaction with compensation and model error / without"}};
   for (const Bound& b : bounds)
     if (const json* v = Reader::find(j, b.key)) *b.target = r.nonNegative(*v, child(p, b.key), b.unit);
   return e;
@@ -659,8 +760,8 @@ Mission parseMissionJson(const json& doc, const std::string& source_path) {
                            (version.is_primitive() ? shorten(version.dump(), 40) : describe(version)) +
                            " (this rnsplan reads format 1)");
 
-  r.object(doc, "", {"$schema", "rnsplan", "name", "description", "robot", "start", "environment",
-                     "tasks", "reaction", "limits", "planner", "output", "expect"});
+  r.object(doc, "", {"$schema", "rnsplan", "name", "description", "robot", "base", "gravity_m_s2", "start",
+                     "environment", "tasks", "reaction", "limits", "planner", "output", "control", "expect"});
   Mission m;
   m.source = source_path;
   if (const json* v = Reader::find(doc, "$schema")) r.string(*v, "/$schema", "URI of the mission schema");
@@ -694,8 +795,18 @@ Mission parseMissionJson(const json& doc, const std::string& source_path) {
     }
   }
 
-  const json& tasks = r.require(doc, "", "tasks", "a non-empty array of tasks");
-  if (!tasks.is_array() || tasks.empty())
+  if (const json* v = Reader::find(doc, "base")) m.flexible_base = parseBase(r, *v, "/base");
+  if (const json* v = Reader::find(doc, "gravity_m_s2"))
+    m.gravity = r.vector3(*v, "/gravity_m_s2", "gravity in the inertial frame", limits::kGravity);
+  if (const json* v = Reader::find(doc, "control")) m.control = parseControl(r, *v, "/control");
+  if (m.control && !m.flexible_base)
+    r.fail("/control", "needs a flexible base: give /base/flexible (coordinates, stiffness, damping)");
+
+  static const json no_tasks = json::array();
+  const json& tasks = m.control && !Reader::find(doc, "tasks")
+                          ? no_tasks
+                          : r.require(doc, "", "tasks", "a non-empty array of tasks");
+  if (!tasks.is_array() || (tasks.empty() && !m.control))
     r.fail("/tasks", "expected a non-empty array of tasks, got " + describe(tasks) +
                          (tasks.is_array() ? " with none" : ""));
   FirstUse first_task;
@@ -844,6 +955,38 @@ void validateMissionAgainstRobot(const Mission& m, const RobotModel& model) {
       if (isWheel(name))
         r.fail(p, quote(name) + " is a reaction wheel (/robot/reaction_wheels); compensators are arm joints");
     }
+  }
+  if (m.flexible_base && m.gravity.norm() > 0.0)
+    for (std::size_t i = 0; i < m.flexible_base->coordinates.size(); ++i)
+      if (m.flexible_base->stiffness[i] == 0.0)
+        r.fail(child("/base/flexible/stiffness", i), "coordinate " + quote(m.flexible_base->coordinates[i]) +
+                                                          " has no stiffness under gravity (/gravity_m_s2): the "
+                                                          "base would fall; give it a spring or set gravity to 0");
+  if (m.control) {
+    const Mission::Control& c = *m.control;
+    for (std::size_t i = 0; i < c.compensators.size(); ++i) {
+      const std::string p = child("/control/compensators", i);
+      joint(c.compensators[i], p);
+      if (c.motion.count(c.compensators[i]))
+        r.fail(p, quote(c.compensators[i]) + " is in /control/motion/spline/joints: a joint is driven or compensating, not both");
+    }
+    const auto start = [&](const std::string& name) {
+      const auto it = m.start.joints.find(name);
+      return it == m.start.joints.end() ? 0.0 : it->second;
+    };
+    for (const auto& [name, delta] : c.motion) {
+      const std::string p = child("/control/motion/spline/joints", name);
+      const Body& b = model.jointBody(joint(name, p));
+      const double end = start(name) + delta;
+      if (end < b.lower || end > b.upper)
+        r.fail(p, "the motion ends at " + number(end) + " " + jointUnit(model, *model.findJoint(name)) +
+                      ", outside the limits [" + number(b.lower) + ", " + number(b.upper) + "] of joint " + quote(name));
+    }
+    for (const auto& entry : c.kp) joint(entry.first, child("/control/gains/kp", entry.first));
+    for (const auto& entry : c.kd) joint(entry.first, child("/control/gains/kd", entry.first));
+    for (const std::string& name : joints)
+      if (!c.kp.count(name))
+        r.fail("/control/gains/kp", "no P gain for joint " + quote(name) + "; every moving joint needs one (N m/rad)");
   }
 }
 

@@ -122,6 +122,34 @@ struct Mission {
     double dt = 0.01;  // sample period of the exported trajectory, s, > 0
   };
 
+  // The base on springs and dampers (dynamics/flexible_base.hpp): one entry per flexible
+  // coordinate ("x", "y", "z" in N/m, N s/m; "roll", "pitch", "yaw" in N m/rad, N m s/rad).
+  // Absent: the base floats freely (what plan and simulate assume).
+  struct FlexibleBase {
+    std::vector<std::string> coordinates;  // distinct, from baseCoordinateNames()
+    std::vector<double> stiffness, damping;  // >= 0, one per coordinate
+  };
+
+  // The dynamic reactionless control experiment of `rnsplan control` (Wimböck et al., IROS
+  // 2009, eqs. 7-11; planners/reactionless_control.hpp). The driven subsystem is every joint not
+  // in `compensators`: the joints of `motion` follow a third-order spline, the others hold
+  // their start positions.
+  struct Control {
+    std::vector<std::string> compensators;  // at least one; not in motion
+    JointValues motion;                     // joint -> displacement (rad, m), at least one
+    double motion_start_s = 0.0;            // >= 0
+    double motion_duration_s = 0.5;         // > 0
+    JointValues kp;                         // every moving joint: P gain, N m/rad (N/m), > 0
+    double damping_ratio = 0.7;             // K_d = 2 ratio sqrt(K_p H_jj(q)), > 0
+    JointValues kd;                         // explicit K_d (N m s/rad) of some joints, >= 0
+    bool rns_rate = true;                   // compensating desired rate: "rns" (true) or "zero"
+    double duration_s = 1.5;                // simulated time, > motion end
+    double step_s = 5e-4;                   // RK4 step, s
+    std::vector<double> phases_s;           // ends of the analysis phases (acceleration, ...), increasing
+    double model_error_mass_fraction = 0.1; // +-fraction on the simulated links' masses; 0 = none
+    double condition_warning = 100.0;       // warn when cond(H_bc) exceeds it, >= 1
+  };
+
   // Regression expectations; every key is optional.
   struct Expect {
     std::optional<bool> solved;
@@ -133,6 +161,9 @@ struct Mission {
     std::optional<double> planning_time_s_max;
     std::optional<double> task_position_error_m_max;
     std::optional<double> task_orientation_error_rad_max;
+    // rnsplan control: peak |base reaction| in the first phase with / without compensation.
+    std::optional<double> reaction_ratio_max;
+    std::optional<double> reaction_ratio_model_error_max;
   };
 
   std::string source;  // the mission file as the user named it; the file in every message
@@ -141,7 +172,10 @@ struct Mission {
   Robot robot;
   Start start;
   std::vector<Obstacle> environment;
-  std::vector<Task> tasks;  // at least one, planned in this order
+  std::vector<Task> tasks;  // planned in this order; at least one unless `control` is given
+  std::optional<FlexibleBase> flexible_base;  // /base/flexible
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  // /gravity_m_s2, inertial frame
+  std::optional<Control> control;
   Reaction reaction;
   Limits limits;
   Planner planner;

@@ -88,6 +88,19 @@ inline constexpr NumberRange kOutputDt{
 inline constexpr NumberRange kPadding{
     1e-4, 1.0, "m", "0 or at least 0.1 mm: collision checks are spaced by the padding; more than 1 m hides the robot"};
 
+// The springs and dampers of a flexible base (/base/flexible) and gravity (/gravity_m_s2).
+inline constexpr NumberRange kBaseStiffness{
+    0.0, 1e9, "N/m or N m/rad", "stiffer, the base vibrates faster than any integrator step resolves"};
+inline constexpr NumberRange kBaseDamping{
+    0.0, 1e7, "N s/m or N m s/rad", "more damping makes the base ODE too stiff for explicit RK4"};
+inline constexpr NumberRange kGravity{-100.0, 100.0, "m/s^2", "10 g; more is a unit mistake"};
+// rnsplan control: P gains, the simulated time and the RK4 step (at most 2e6 steps in all).
+inline constexpr NumberRange kControlGain{
+    1e-6, 1e7, "N m/rad (N/m)", "a stiffer servo needs an integrator step below the smallest allowed"};
+inline constexpr NumberRange kControlDuration{1e-3, 600.0, "s", "ten minutes of simulated motion is plenty"};
+inline constexpr NumberRange kControlStep{1e-5, 1e-2, "s", "coarser than 10 ms RK4 misses a 5 Hz base; finer is slow"};
+inline constexpr double kMaxControlSteps = 2e6;
+
 // Numbers plan writes into trajectory.csv (and again into trajectory.json): samples x columns.
 // About 18 bytes each in the CSV and 2.5 times that in the JSON, whose document tree takes ~60
 // bytes per number in memory before it is written: 2e7 numbers are ~0.4 GB of CSV, ~1 GB of

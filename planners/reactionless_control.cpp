@@ -1,0 +1,220 @@
+// The reactionless control law (Wimböck et al., IROS 2009, eqs. 7-11, 13-14) and the simulated
+// experiment of `rnsplan control`.
+#include "planners/reactionless_control.hpp"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "dynamics/crba.hpp"
+
+namespace rnsplan {
+namespace {
+
+FlexibleBaseSpec specOf(const Mission::FlexibleBase& base) {
+  FlexibleBaseSpec spec;
+  const std::vector<std::string>& names = baseCoordinateNames();
+  for (std::size_t i = 0; i < base.coordinates.size(); ++i) {
+    const auto c = std::find(names.begin(), names.end(), base.coordinates[i]) - names.begin();
+    spec.springs.push_back({static_cast<BaseCoordinate>(c), base.stiffness[i], base.damping[i]});
+  }
+  return spec;
+}
+
+// The controller of one run: its model (the nominal robot on the flexible base), the joint
+// roles and gains. operator() is the TorqueLaw; the last H_bc condition number is kept.
+class ReactionlessController {
+ public:
+  ReactionlessController(const Mission& mission, const RobotModel& model, int k, const Eigen::VectorXd& q0,
+                         bool compensate)
+      : mission_(mission), model_(model), ws_(model), k_(k), n_(model.numJoints() - k), q0_(q0),
+        compensate_(compensate) {
+    kp_.resize(n_);
+    for (int j = 0; j < n_; ++j) {
+      const std::string& name = model.jointName(k + j);
+      kp_(j) = mission.control->kp.at(name);
+      const auto& comp = mission.control->compensators;
+      (std::find(comp.begin(), comp.end(), name) != comp.end() ? compensating_ : driven_).push_back(j);
+    }
+  }
+
+  Eigen::VectorXd operator()(double t, const FlexibleState& x) {
+    const int N = k_ + n_;
+    Eigen::VectorXd q, dq, ddq;
+    splineMotion(*mission_.control, model_, q0_, t, q, dq, ddq);
+    Eigen::VectorXd qd = Eigen::VectorXd::Zero(N), dqd = Eigen::VectorXd::Zero(N), ddqd = Eigen::VectorXd::Zero(N);
+    qd.tail(n_) = q;
+    dqd.tail(n_) = dq;
+    ddqd.tail(n_) = ddq;
+    crba(model_, ws_, x.q);
+    const Eigen::VectorXd inertia = ws_.H.diagonal().tail(N);  // H_jj, for K_d
+    condition_ = 0.0;
+    if (compensate_) {
+      const Eigen::VectorXd ddq_c = compensatingAcceleration(model_, ws_, k_, x.q, dqd, ddqd, compensating_,
+                                                             mission_.control->rns_rate, &condition_);
+      for (std::size_t i = 0; i < compensating_.size(); ++i) ddqd(k_ + compensating_[i]) = ddq_c(i);
+    }
+    // (11), joint rows: feedforward by RNEA, then the PD on the joint errors.
+    Eigen::VectorXd tau = fixedRootInverseDynamics(model_, ws_, x.q, dqd, ddqd, mission_.gravity).tail(n_);
+    for (int j = 0; j < n_; ++j) {
+      const auto given = mission_.control->kd.find(model_.jointName(k_ + j));
+      const double kd = given != mission_.control->kd.end()
+                            ? given->second
+                            : 2.0 * mission_.control->damping_ratio * std::sqrt(kp_(j) * inertia(k_ + j));
+      tau(j) -= kd * (x.dq(k_ + j) - dqd(k_ + j)) + kp_(j) * (x.q(k_ + j) - qd(k_ + j));
+    }
+    return tau;
+  }
+
+  double condition() const { return condition_; }
+  const std::vector<int>& driven() const { return driven_; }
+  const std::vector<int>& compensating() const { return compensating_; }
+
+ private:
+  const Mission& mission_;
+  const RobotModel& model_;
+  Workspace ws_;
+  int k_, n_;
+  Eigen::VectorXd q0_, kp_;
+  bool compensate_;
+  std::vector<int> driven_, compensating_;
+  double condition_ = 0.0;
+};
+
+double norm(const Eigen::VectorXd& v, const std::vector<int>& joints, int k, const Eigen::VectorXd& ref) {
+  double s = 0.0;
+  for (int j : joints) s += std::pow(v(k + j) - ref(j), 2);
+  return std::sqrt(s);
+}
+
+}  // namespace
+
+Eigen::VectorXd compensatingAcceleration(const RobotModel& model, Workspace& ws, int k, const Eigen::VectorXd& q,
+                                         Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,
+                                         const std::vector<int>& compensating, bool rns_rate, double* condition) {
+  const int N = model.numJoints();
+  crba(model, ws, q);
+  const Eigen::MatrixXd H_b = ws.H.block(6, 6, k, N);  // the k base rows of H in (deflection, q)
+  Eigen::MatrixXd H_bc(k, compensating.size());
+  // The driven parts of dq and ddq: deflection and compensating entries cleared.
+  Eigen::VectorXd dq_r = dq, ddq_r = ddq;
+  dq_r.head(k).setZero();
+  ddq_r.head(k).setZero();
+  for (std::size_t i = 0; i < compensating.size(); ++i) {
+    H_bc.col(i) = H_b.col(k + compensating[i]);
+    dq_r(k + compensating[i]) = ddq_r(k + compensating[i]) = 0.0;
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(H_bc, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXd& s = svd.singularValues();
+  if (condition)
+    *condition = s(s.size() - 1) > 0.0 ? s(0) / s(s.size() - 1) : std::numeric_limits<double>::infinity();
+  // Minimum-norm least squares = H_bc^+ (...); zeta_c = 0 (no null-space term). The rate: the
+  // velocity-level reaction null space of the base at rest, H_br dq_r + H_bc dq_c = 0.
+  const Eigen::VectorXd dq_c = rns_rate ? Eigen::VectorXd(-svd.solve(H_b * dq_r))
+                                        : Eigen::VectorXd(Eigen::VectorXd::Zero(compensating.size()));
+  for (std::size_t i = 0; i < compensating.size(); ++i) dq(k + compensating[i]) = dq_c(i);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(N);
+  const Eigen::VectorXd c_b = fixedRootInverseDynamics(model, ws, q, dq, zero, Eigen::Vector3d::Zero()).head(k);
+  return -svd.solve(H_b * ddq_r + c_b);
+}
+
+void splineMotion(const Mission::Control& control, const RobotModel& model, const Eigen::VectorXd& q0, double t,
+                  Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) {
+  const int n = static_cast<int>(q0.size()), offset = model.numJoints() - n;
+  q = q0;
+  dq = Eigen::VectorXd::Zero(n);
+  ddq = Eigen::VectorXd::Zero(n);
+  const double T = control.motion_duration_s;
+  const double s = std::clamp((t - control.motion_start_s) / T, 0.0, 1.0);
+  const bool moving = s > 0.0 && s < 1.0;
+  for (const auto& [name, delta] : control.motion) {
+    const int j = *model.findJoint(name) - offset;
+    // Third-order (cubic) spline at rest at both ends: 3 s^2 - 2 s^3.
+    q(j) += delta * s * s * (3.0 - 2.0 * s);
+    if (moving) {
+      dq(j) = delta * 6.0 * s * (1.0 - s) / T;
+      ddq(j) = delta * (6.0 - 12.0 * s) / (T * T);
+    }
+  }
+}
+
+std::vector<double> alternatingMassScale(int bodies, double e) {
+  std::vector<double> scale(bodies);
+  for (int i = 0; i < bodies; ++i) scale[i] = i % 2 == 0 ? 1.0 + e : 1.0 - e;
+  return scale;
+}
+
+ControlExperiment runControlExperiment(const Mission& mission, const RobotModel& robot, double sample_dt) {
+  const Mission::Control& control = *mission.control;
+  const FlexibleBaseSpec spec = specOf(*mission.flexible_base);
+  const std::vector<FlexibleBaseSpec::Spring> springs = flexibleCoordinates(spec);
+  const int k = static_cast<int>(springs.size()), n = robot.numJoints();
+  const RobotModel nominal = flexibleBaseModel(robot, spec, mission.start.base_pose.xyz, mission.start.base_pose.rpy);
+
+  ControlExperiment out;
+  for (const auto& s : springs) out.coordinates.push_back(toString(s.coordinate));
+  out.measured = static_cast<int>(std::find(out.coordinates.begin(), out.coordinates.end(),
+                                            mission.flexible_base->coordinates.front()) -
+                                  out.coordinates.begin());
+  out.joints = robot.jointNames();
+  out.phase_ends = control.phases_s;
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(n);
+  for (const auto& [name, value] : mission.start.joints) q0(*robot.findJoint(name)) = value;
+
+  std::vector<ControlRun> runs{{"uncompensated", false, 0.0, {}, {}, 0.0}, {"compensated", true, 0.0, {}, {}, 0.0}};
+  if (control.model_error_mass_fraction > 0.0)
+    runs.push_back({"model-error", true, control.model_error_mass_fraction, {}, {}, 0.0});
+  const int steps = static_cast<int>(std::ceil(control.duration_s / control.step_s - 1e-9));
+  const double h = control.duration_s / steps;
+  const int every = std::max(1, static_cast<int>(std::lround(sample_dt / h)));
+
+  for (ControlRun& run : runs) {
+    const RobotModel plant = run.mass_error > 0.0
+                                 ? flexibleBaseModel(scaledMassModel(robot, alternatingMassScale(robot.numBodies(), run.mass_error)),
+                                                     spec, mission.start.base_pose.xyz, mission.start.base_pose.rpy)
+                                 : nominal;
+    Workspace ws(plant);
+    ReactionlessController controller(mission, nominal, k, q0, run.compensate);
+    const TorqueLaw law = [&](double t, const FlexibleState& x) { return controller(t, x); };
+    FlexibleState x;
+    x.q.resize(k + n);
+    x.q << staticDeflection(plant, ws, springs, mission.gravity, q0), q0;
+    x.dq = Eigen::VectorXd::Zero(k + n);
+    const double reaction0 = -springForce(springs, x)(out.measured);
+    run.phase_peak.assign(control.phases_s.size() + 1, 0.0);
+    for (int i = 0; i <= steps; ++i) {
+      const double t = i * h;
+      const Eigen::VectorXd reaction = -springForce(springs, x);
+      const std::size_t phase =
+          std::upper_bound(control.phases_s.begin(), control.phases_s.end(), t - 1e-12) - control.phases_s.begin();
+      run.phase_peak[phase] = std::max(run.phase_peak[phase], std::abs(reaction(out.measured) - reaction0));
+      if (i % every == 0 || i == steps) {
+        ControlSample s;
+        s.t = t;
+        s.deflection = x.q.head(k);
+        s.reaction = reaction;
+        s.tau = controller(t, x);
+        s.condition = controller.condition();
+        Eigen::VectorXd qd, dqd, ddqd;
+        splineMotion(control, robot, q0, t, qd, dqd, ddqd);
+        s.driven_error = norm(x.q, controller.driven(), k, qd);
+        s.compensating_error = norm(x.q, controller.compensating(), k, q0);
+        run.condition_max = std::max(run.condition_max, s.condition);
+        run.samples.push_back(std::move(s));
+      }
+      if (i < steps) stepFlexible(plant, ws, springs, mission.gravity, law, t, h, x);
+    }
+    if (run.condition_max > control.condition_warning)
+      out.warnings.push_back(run.name + ": cond(H_bc) reaches " + std::to_string(run.condition_max) +
+                             " (above /control/condition_warning " + std::to_string(control.condition_warning) +
+                             "): the compensating subsystem is near a singular coupling, its accelerations grow");
+  }
+  out.runs = std::move(runs);
+  const auto ratio = [&](std::size_t r) { return out.runs[r].phase_peak[0] / out.runs[0].phase_peak[0]; };
+  out.reaction_ratio = ratio(1);
+  out.reaction_ratio_model_error = out.runs.size() > 2 ? ratio(2) : std::numeric_limits<double>::quiet_NaN();
+  return out;
+}
+
+}  // namespace rnsplan

@@ -1,0 +1,89 @@
+// Dynamic reactionless control of a robot on a flexible base, and its simulation (Wimböck,
+// Nenchev, Albu-Schäffer, Hirzinger, IROS 2009, sec. III-IV; the model is
+// dynamics/flexible_base.hpp). The joints split into a driven subsystem r (tracks a
+// trajectory) and a compensating subsystem c (nulls the reaction):
+//   compensating acceleration (7)/(10): ddq_c^d = -H_bc^+ (H_br ddq_r^d + c_b(q, dq^d)),
+//   compensating rate: dq_c^d = -H_bc^+ H_br dq_r^d (velocity-level RNS, the rate (10) integrates to),
+//   augmented PD (11): tau = [H(q) ddq^d + c(q, dq^d) + g(q)]_joints - K_d (dq - dq^d) - K_p (q - q^d),
+// whose joint rows are (13)-(14), i.e. the torques (8)-(9) plus feedback. As on Justin, the
+// velocity terms use the desired velocities (paper sec. V) and the compensating subsystem is
+// regulated to its start configuration (q_c^d = q_c(0)). The paper asks for dq_c^d = 0 as the
+// final state; during the motion rnsplan uses the RNS rate above, so that the damping does not
+// oppose the feedforward motion (docs/justin.md shows both readings). K_d is configuration
+// dependent, 2 zeta sqrt(K_p,j H_jj(q)) (a diagonal simplification of Justin's damping design).
+// The simulation integrates the true robot (a model error: its link masses differ from the
+// controller's) with the controller evaluated at every RK4 stage.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "dynamics/flexible_base.hpp"
+#include "mission/mission.hpp"
+
+namespace rnsplan {
+
+// One sample of a controlled run (all in the coordinates of flexibleBaseModel).
+struct ControlSample {
+  double t = 0.0;
+  Eigen::VectorXd deflection;      // k, m or rad
+  Eigen::VectorXd reaction;        // k: what the robot exerts on its support, K dxi + D dxi/dt
+  double driven_error = 0.0;       // |q_r - q_r^d|, rad
+  double compensating_error = 0.0; // |q_c - q_c(0)|, rad
+  double condition = 0.0;          // cond(H_bc) of the controller's model; 0 without compensation
+  Eigen::VectorXd tau;             // n actuated joints, N m
+};
+
+struct ControlRun {
+  std::string name;  // "uncompensated", "compensated", "model-error"
+  bool compensate = false;
+  double mass_error = 0.0;  // fraction applied to the simulated links (alternating sign)
+  std::vector<ControlSample> samples;
+  // Per phase (the mission's phase ends, then the rest of the run): peak over the RK4 steps of
+  // |reaction - its start value| on the measured coordinate (the first the mission lists).
+  std::vector<double> phase_peak;
+  double condition_max = 0.0;
+};
+
+struct ControlExperiment {
+  std::vector<std::string> coordinates;  // flexible coordinates, chain order
+  int measured = 0;                      // index in `coordinates` of the first the mission lists
+  std::vector<std::string> joints;       // actuated joints, model order
+  std::vector<double> phase_ends;        // s
+  std::vector<ControlRun> runs;
+  // Peak |reaction| on the measured coordinate in the first phase: compensated /
+  // uncompensated, and with the model error / uncompensated.
+  double reaction_ratio = 0.0;
+  double reaction_ratio_model_error = 0.0;  // NaN without a model-error run
+  std::vector<std::string> warnings;        // cond(H_bc) beyond the mission's bound
+};
+
+// (7)/(10): the compensating joints' acceleration -H_bc^+ (H_br ddq_r + c_b(q, dq)) that makes
+// the base rows of (1) zero for a base at rest (no gravity: the springs hold the static load).
+// q, dq, ddq: the flexible model's coordinates (k deflections first); the entries of dq and
+// ddq for the deflections and the compensating joints are ignored on input. On return dq
+// holds the compensating rates, which c_b uses: -H_bc^+ H_br dq_r with rns_rate (the
+// velocity-level reaction null space of the base at rest, Nenchev et al. 1999), else 0. compensating: indices of the
+// compensating joints among the actuated ones (joint k + i of the model). Returns one
+// acceleration per compensating joint; *condition (if given) receives cond(H_bc).
+Eigen::VectorXd compensatingAcceleration(const RobotModel& model, Workspace& ws, int k, const Eigen::VectorXd& q,
+                                         Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,
+                                         const std::vector<int>& compensating, bool rns_rate,
+                                         double* condition = nullptr);
+
+// The third-order spline of the driven joints at t: positions, rates, accelerations (n joints
+// of `robot`; the joints not in the motion hold their start values q0).
+void splineMotion(const Mission::Control& control, const RobotModel& robot, const Eigen::VectorXd& q0, double t,
+                  Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq);
+
+// Link i's mass scale of the model error: 1 + e for even i, 1 - e for odd i (base first).
+std::vector<double> alternatingMassScale(int bodies, double e);
+
+// Runs the mission's experiment: uncompensated, compensated, and (when the mission gives a
+// model error) compensated with the model error, each over control.duration_s from rest at the
+// start configuration with the springs at their static deflection. `robot` is the URDF model
+// (free-floating base). Samples every `sample_dt` s (a multiple of the step is used).
+ControlExperiment runControlExperiment(const Mission& mission, const RobotModel& robot, double sample_dt);
+
+}  // namespace rnsplan
