@@ -162,6 +162,17 @@ ControlExperiment runControlExperiment(const Mission& mission, const RobotModel&
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(n);
   for (const auto& [name, value] : mission.start.joints) q0(*robot.findJoint(name)) = value;
 
+  {
+    Workspace ws(nominal);
+    Eigen::VectorXd q(k + n);
+    q << Eigen::VectorXd::Zero(k), q0;
+    crba(nominal, ws, q);
+    for (int i = 0; i < k; ++i) {
+      const double inertia = ws.H(6 + i, 6 + i);
+      out.natural_frequency_hz.push_back(std::sqrt(springs[i].stiffness / inertia) / (2.0 * M_PI));
+      out.damping_ratio.push_back(springs[i].damping / (2.0 * std::sqrt(springs[i].stiffness * inertia)));
+    }
+  }
   std::vector<ControlRun> runs{{"uncompensated", false, 0.0, {}, {}, 0.0}, {"compensated", true, 0.0, {}, {}, 0.0}};
   if (control.model_error_mass_fraction > 0.0)
     runs.push_back({"model-error", true, control.model_error_mass_fraction, {}, {}, 0.0});

@@ -50,6 +50,9 @@ struct ControlExperiment {
   std::vector<std::string> coordinates;  // flexible coordinates, chain order
   int measured = 0;                      // index in `coordinates` of the first the mission lists
   std::vector<std::string> joints;       // actuated joints, model order
+  // Per flexible coordinate with the joints held rigid at the start: sqrt(K / H_ii) / 2 pi and
+  // D / (2 sqrt(K H_ii)), H_ii the base inertia of the coordinate (its diagonal entry in H).
+  std::vector<double> natural_frequency_hz, damping_ratio;
   std::vector<double> phase_ends;        // s
   std::vector<ControlRun> runs;
   // Peak |reaction| on the measured coordinate in the first phase: compensated /

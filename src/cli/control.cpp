@@ -53,6 +53,8 @@ nlohmann::json reportJson(const Mission& mission, const ControlExperiment& e) {
   r["coordinates"] = e.coordinates;
   r["measured_coordinate"] = e.coordinates[e.measured];
   r["phase_ends_s"] = e.phase_ends;
+  r["natural_frequency_hz"] = e.natural_frequency_hz;
+  r["damping_ratio"] = e.damping_ratio;
   r["reaction_ratio"] = finiteOrNull(e.reaction_ratio);
   r["reaction_ratio_model_error"] = finiteOrNull(e.reaction_ratio_model_error);
   r["runs"] = nlohmann::json::array();
@@ -74,6 +76,9 @@ void printReport(const Mission& mission, const ControlExperiment& e, const std::
                                : "N m";
   std::printf("control      %s: base on springs (%zu coordinates), reaction measured on %s [%s]\n",
               mission.name.c_str(), e.coordinates.size(), e.coordinates[e.measured].c_str(), unit.c_str());
+  for (std::size_t i = 0; i < e.coordinates.size(); ++i)
+    std::printf("base         %-5s natural frequency %.3g Hz, damping ratio %.3g (joints held at the start)\n",
+                e.coordinates[i].c_str(), e.natural_frequency_hz[i], e.damping_ratio[i]);
   std::printf("%-16s", "peak |reaction|");
   double from = 0.0;
   for (double end : e.phase_ends) {

@@ -1,0 +1,295 @@
+// The flexible-base model and the reactionless controller (dynamics/flexible_base.hpp,
+// planners/reactionless_control.hpp), each against an independent computation: the
+// free-floating engine and momentum conservation, the closed-form damped oscillator, RNEA
+// for the base wrench that CRBA's H_bc nulls; and `rnsplan control` end to end.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "cli_run.hpp"
+#include "dynamics/crba.hpp"
+#include "dynamics/flexible_base.hpp"
+#include "dynamics/free_floating.hpp"
+#include "dynamics/kinematics.hpp"
+#include "mission/mission.hpp"
+#include "model/errors.hpp"
+#include "model/urdf_loader.hpp"
+#include "planners/reactionless_control.hpp"
+#include "random_robot.hpp"
+
+namespace rnsplan {
+namespace {
+
+FlexibleBaseSpec allSix(double stiffness, double damping) {
+  FlexibleBaseSpec spec;
+  for (int c = 0; c < 6; ++c) spec.springs.push_back({static_cast<BaseCoordinate>(c), stiffness, damping});
+  return spec;
+}
+
+// With K_b = D_b = 0 on all six coordinates the flexible model is the free-floating robot in
+// other coordinates: the same torques give the same joint motion and base pose as the
+// free-floating engine (stepFreeFloating: base twist and quaternion), and the total momentum
+// about the inertial origin (the root's rows of H times the rates) stays constant.
+TEST(FlexibleBase, ZeroSpringsOnSixCoordinatesAreTheFreeFloatingRobot) {
+  const RobotModel robot = loadUrdfString(test::randomRobot(7, {6, 1, 1, 0.0, 0.2}).urdf, "<random>");
+  const int n = robot.numJoints();
+  const Eigen::Vector3d xyz0(0.3, -0.2, 0.5), rpy0(0.2, -0.3, 0.4);
+  const FlexibleBaseSpec spec = allSix(0.0, 0.0);
+  const RobotModel flex = flexibleBaseModel(robot, spec, xyz0, rpy0);
+  const std::vector<FlexibleBaseSpec::Spring> springs = flexibleCoordinates(spec);
+  ASSERT_EQ(flex.numJoints(), n + 6);
+
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd q0(n), dq0(n), tau(n);
+  for (int j = 0; j < n; ++j) q0(j) = 0.5 * u(rng), dq0(j) = 0.5 * u(rng), tau(j) = 0.2 * u(rng);
+
+  FlexibleState x{Eigen::VectorXd::Zero(6 + n), Eigen::VectorXd::Zero(6 + n)};
+  x.q.tail(n) = q0;
+  x.dq.tail(n) = dq0;
+  FreeFloatingState y;
+  const Eigen::Isometry3d X0 = poseToIsometry(xyz0, rpy0);
+  y.q_IB = Eigen::Quaterniond(X0.linear());
+  y.p_IB = xyz0;
+  y.q = q0;
+  y.dq = dq0;
+
+  Workspace wf(flex), wr(robot);
+  const auto momentum = [&](const FlexibleState& s) {
+    crba(flex, wf, s.q);
+    return Vector6d(wf.Hbm * s.dq);  // root = inertial frame: [P; L about the inertial origin]
+  };
+  const Vector6d mu0 = momentum(x);
+  const TorqueLaw law = [&](double, const FlexibleState&) { return tau; };
+  const double h = 1e-3;
+  for (int i = 0; i < 500; ++i) {
+    stepFlexible(flex, wf, springs, Eigen::Vector3d::Zero(), law, i * h, h, x);
+    stepFreeFloating(robot, wr, y, tau, h);
+  }
+  // Two RK4 discretizations of one ODE: O(h^4) apart over 0.5 s (~1e-12); 1e-8 leaves margin.
+  EXPECT_LT((x.q.tail(n) - y.q).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_LT((x.dq.tail(n) - y.dq).cwiseAbs().maxCoeff(), 1e-8);
+  forwardKinematics(flex, wf, x.q);
+  const Eigen::Isometry3d X_base = bodyPoseInBase(wf, 6);  // body 6: the robot's base
+  EXPECT_LT((X_base.translation() - y.p_IB).norm(), 1e-8);
+  EXPECT_LT(Eigen::AngleAxisd(X_base.linear().transpose() * y.q_IB.toRotationMatrix()).angle(), 1e-8);
+  // Momentum: conserved by the ODE, kept by RK4 to its local error (the momentum is quadratic
+  // in the state, not conserved exactly by RK4): 1e-9 of its size.
+  EXPECT_GT(mu0.norm(), 1e-3);
+  EXPECT_LT((momentum(x) - mu0).norm(), 1e-9 * mu0.norm() + 1e-12);
+}
+
+// One flexible roll coordinate under a rigid body: I theta'' + D theta' + K theta = 0 with I the
+// body's inertia about the roll axis through the base origin, I_xx(CoM) + m (y^2 + z^2). An
+// initial rate (an impulse) rings at omega_d = omega_n sqrt(1 - zeta^2), decaying by the
+// logarithmic decrement delta = 2 pi zeta / sqrt(1 - zeta^2) per period; both measured from
+// the simulated response (zero crossings, successive peaks).
+TEST(FlexibleBase, ImpulseResponseHasTheChosenNaturalFrequencyAndDampingRatio) {
+  const std::string urdf = R"(<robot name="block">
+    <link name="base"><inertial><origin xyz="0.1 0.2 0.8"/><mass value="40"/>
+      <inertia ixx="2" ixy="0" ixz="0" iyy="3" iyz="0" izz="1.5"/></inertial></link>
+    <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><origin xyz="0 0 1"/>
+      <axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="1" effort="10"/></joint>
+    <link name="l1"><inertial><origin xyz="0 0 0"/><mass value="1e-3"/>
+      <inertia ixx="1e-6" ixy="0" ixz="0" iyy="1e-6" iyz="0" izz="1e-6"/></inertial></link>
+  </robot>)";
+  // The small body on j1 (1 g at the roll axis' height 1 m, joint held by a stiff servo) adds
+  // 1e-3 kg m^2 to I; the test includes it in I.
+  const RobotModel robot = loadUrdfString(urdf, "<block>");
+  const double inertia = 2.0 + 40.0 * (0.2 * 0.2 + 0.8 * 0.8) + 1e-3 * 1.0 + 1e-6;
+  const double f = 4.0, zeta = 0.07, omega = 2.0 * M_PI * f;
+  const double K = inertia * omega * omega, D = 2.0 * zeta * std::sqrt(K * inertia);
+  FlexibleBaseSpec spec;
+  spec.springs.push_back({BaseCoordinate::Roll, K, D});
+  const RobotModel flex = flexibleBaseModel(robot, spec, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  const std::vector<FlexibleBaseSpec::Spring> springs = flexibleCoordinates(spec);
+  Workspace ws(flex);
+  FlexibleState x{Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2)};
+  x.dq(0) = 0.01;  // rad/s
+  // j1 is about z, so its coupling with roll is its inertia's product terms only: zero here.
+  const TorqueLaw law = [](double, const FlexibleState& s) { return Eigen::VectorXd::Constant(1, -1e3 * s.q(1) - 10.0 * s.dq(1)); };
+  const double h = 2e-4;
+  std::vector<double> upward_crossings, peaks;
+  double prev = 0.0, prev_rate = x.dq(0);
+  for (int i = 1; i * h < 3.0; ++i) {
+    stepFlexible(flex, ws, springs, Eigen::Vector3d::Zero(), law, (i - 1) * h, h, x);
+    const double theta = x.q(0), rate = x.dq(0);
+    if (prev < 0.0 && theta >= 0.0) upward_crossings.push_back((i - 1) * h + h * (-prev) / (theta - prev));
+    if (prev_rate > 0.0 && rate <= 0.0) peaks.push_back(std::max(prev, theta));
+    prev = theta;
+    prev_rate = rate;
+  }
+  ASSERT_GE(upward_crossings.size(), 5u);
+  ASSERT_GE(peaks.size(), 5u);
+  const double period = (upward_crossings.back() - upward_crossings.front()) / (upward_crossings.size() - 1);
+  const double delta = std::log(peaks.front() / peaks.back()) / (peaks.size() - 1);
+  const double zeta_measured = delta / std::sqrt(4.0 * M_PI * M_PI + delta * delta);
+  const double omega_n_measured = 2.0 * M_PI / period / std::sqrt(1.0 - zeta_measured * zeta_measured);
+  EXPECT_NEAR(omega_n_measured / omega, 1.0, 0.02);
+  EXPECT_NEAR(zeta_measured / zeta, 1.0, 0.05);
+}
+
+// Loads a mission of missions/ (the Justin experiment) with its robot.
+struct JustinFixture {
+  Mission mission;
+  RobotModel robot;
+  explicit JustinFixture(const std::string& name)
+      : mission(parseMissionFile(std::string(RNSPLAN_SOURCE_DIR) + "/missions/" + name + ".json")),
+        robot(loadMissionRobot(mission)) {
+    validateMissionAgainstRobot(mission, robot);
+  }
+};
+
+// (10) makes the base rows of the rigid model's equation of motion zero: checked with RNEA
+// (an algorithm independent of the CRBA blocks H_br, H_bc that (10) inverts) at every sample
+// of the driven spline, at configurations off the start (random deflections and compensating
+// positions) and with the compensating rates (10) uses.
+TEST(ReactionlessControl, CompensatingAccelerationNullsTheRigidBaseWrench) {
+  for (const char* name : {"justin-left-arm-torso", "justin-left-arm"}) {
+    SCOPED_TRACE(name);
+    const JustinFixture f(name);
+    const Mission::Control& c = *f.mission.control;
+    FlexibleBaseSpec spec;
+    for (std::size_t i = 0; i < f.mission.flexible_base->coordinates.size(); ++i) {
+      const auto& names = baseCoordinateNames();
+      const auto coordinate = std::find(names.begin(), names.end(), f.mission.flexible_base->coordinates[i]) - names.begin();
+      spec.springs.push_back({static_cast<BaseCoordinate>(coordinate), 1.0, 0.0});
+    }
+    const RobotModel flex = flexibleBaseModel(f.robot, spec, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    const int k = 2, n = f.robot.numJoints(), N = k + n;
+    std::vector<int> compensating;
+    for (const std::string& j : c.compensators) compensating.push_back(*f.robot.findJoint(j));
+    Eigen::VectorXd q0 = Eigen::VectorXd::Zero(n);
+    for (const auto& [joint, value] : f.mission.start.joints) q0(*f.robot.findJoint(joint)) = value;
+    Workspace ws(flex);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    double uncompensated = 0.0;
+    for (int s = 0; s <= 50; ++s) {
+      const double t = c.motion_start_s + c.motion_duration_s * s / 50.0;
+      Eigen::VectorXd qj, dqj, ddqj;
+      splineMotion(c, f.robot, q0, t, qj, dqj, ddqj);
+      Eigen::VectorXd q(N), dq = Eigen::VectorXd::Zero(N), ddq = Eigen::VectorXd::Zero(N);
+      q << 0.01 * u(rng), 0.01 * u(rng), qj;
+      for (int j : compensating) q(k + j) += 0.2 * u(rng);
+      dq.tail(n) = dqj;
+      ddq.tail(n) = ddqj;
+      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(N);
+      uncompensated = std::max(uncompensated,
+                               fixedRootInverseDynamics(flex, ws, q, dq, ddq, Eigen::Vector3d::Zero()).head(k).norm());
+      const Eigen::VectorXd ddq_c = compensatingAcceleration(flex, ws, k, q, dq, ddq, compensating, true);
+      for (std::size_t i = 0; i < compensating.size(); ++i) ddq(k + compensating[i]) = ddq_c(i);
+      // The base at rest: the base rows of H ddq + c with no base motion (dq, ddq zero there).
+      const Eigen::VectorXd wrench = fixedRootInverseDynamics(flex, ws, q, dq, ddq, Eigen::Vector3d::Zero()).head(k);
+      EXPECT_LT(wrench.norm(), 1e-9) << "t = " << t;
+    }
+    EXPECT_GT(uncompensated, 10.0);  // the motion does load the base (N m)
+  }
+}
+
+// The joint rows of the controller's torque at zero error equal (8)-(9) of the paper, built
+// from the blocks of H: tau_r = H~_rr ddq_r + c~_r, tau_c = H~_rc^T ddq_r + c~_c (no gravity,
+// velocities zero, so c = 0). A second, matrix-level computation of what RNEA gives.
+TEST(ReactionlessControl, TorquesAreEquationsEightAndNine) {
+  const JustinFixture f("justin-left-arm");
+  const Mission::Control& c = *f.mission.control;
+  FlexibleBaseSpec spec;
+  spec.springs = {{BaseCoordinate::Roll, 1.0, 0.0}, {BaseCoordinate::Pitch, 1.0, 0.0}};
+  const RobotModel flex = flexibleBaseModel(f.robot, spec, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  const int k = 2, n = f.robot.numJoints(), N = k + n;
+  std::vector<int> comp, driven;
+  for (int j = 0; j < n; ++j)
+    (std::count(c.compensators.begin(), c.compensators.end(), f.robot.jointName(j)) ? comp : driven).push_back(j);
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(n);
+  for (const auto& [joint, value] : f.mission.start.joints) q0(*f.robot.findJoint(joint)) = value;
+  Eigen::VectorXd qj, dqj, ddqj;
+  splineMotion(c, f.robot, q0, c.motion_start_s + 0.1 * c.motion_duration_s, qj, dqj, ddqj);
+  Eigen::VectorXd q(N), dq = Eigen::VectorXd::Zero(N), ddq = Eigen::VectorXd::Zero(N);
+  q << 0.0, 0.0, qj;
+  ddq.tail(n) = ddqj;
+  Workspace ws(flex);
+  const Eigen::VectorXd ddq_c = compensatingAcceleration(flex, ws, k, q, dq, ddq, comp, true);
+  for (std::size_t i = 0; i < comp.size(); ++i) ddq(k + comp[i]) = ddq_c(i);
+  const Eigen::VectorXd tau = fixedRootInverseDynamics(flex, ws, q, dq, ddq, Eigen::Vector3d::Zero()).tail(n);
+
+  const Eigen::MatrixXd H = crba(flex, ws, q).bottomRightCorner(N, N);
+  const auto block = [&](const std::vector<int>& rows, const std::vector<int>& cols, bool base_rows) {
+    Eigen::MatrixXd B(base_rows ? k : static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(cols.size()));
+    for (std::size_t b = 0; b < cols.size(); ++b)
+      for (Eigen::Index a = 0; a < B.rows(); ++a) B(a, b) = H(base_rows ? a : k + rows[a], k + cols[b]);
+    return B;
+  };
+  const Eigen::MatrixXd H_br = block({}, driven, true), H_bc = block({}, comp, true);
+  const Eigen::MatrixXd pinv = H_bc.completeOrthogonalDecomposition().pseudoInverse();
+  Eigen::VectorXd ddq_r(driven.size());
+  for (std::size_t i = 0; i < driven.size(); ++i) ddq_r(i) = ddqj(driven[i]);
+  const Eigen::VectorXd tau_r = (block(driven, driven, false) - block(driven, comp, false) * pinv * H_br) * ddq_r;
+  const Eigen::VectorXd tau_c = (block(comp, driven, false) - block(comp, comp, false) * pinv * H_br) * ddq_r;
+  for (std::size_t i = 0; i < driven.size(); ++i) EXPECT_NEAR(tau(driven[i]), tau_r(i), 1e-9 * (1.0 + tau_r.norm()));
+  for (std::size_t i = 0; i < comp.size(); ++i) EXPECT_NEAR(tau(comp[i]), tau_c(i), 1e-9 * (1.0 + tau_c.norm()));
+}
+
+TEST(ReactionlessControl, MissionKeysAreChecked) {
+  const std::string dir = std::string(RNSPLAN_SOURCE_DIR) + "/missions/";
+  nlohmann::json base = nlohmann::json::parse(std::ifstream(dir + "justin-left-arm.json"));
+  const auto error = [&](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json m = base;
+    edit(m);
+    try {
+      const Mission mission = parseMissionJson(m, dir + "edited.json");
+      const RobotModel robot = loadMissionRobot(mission);
+      validateMissionAgainstRobot(mission, robot);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error([](nlohmann::json& m) { m["base"]["flexible"]["coordinates"][0] = "rol"; }).find("did you mean \"roll\""),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& m) { m["base"]["flexible"]["stiffness"] = {1.0}; }).find("/base/flexible/stiffness"),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& m) { m.erase("base"); }).find("needs a flexible base"), std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& m) { m["base"]["flexible"]["stiffness"][1] = 0.0; }).find("would fall"),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& m) { m["control"]["gains"]["kp"].erase("left_j3"); }).find("no P gain for joint \"left_j3\""),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& m) { m["control"]["compensators"].push_back("right_j2"); }).find("driven or compensating"),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& m) { m["control"]["duration_s"] = 0.5; }).find("ends before the motion"),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& m) { m["control"]["wobble"] = 1; }).find("unknown key \"wobble\""), std::string::npos);
+  EXPECT_EQ(error([](nlohmann::json&) {}), "no error");
+}
+
+// The CLI end to end on the low-gain experiment: three CSVs with the documented columns and a
+// report whose ratios are those of its phase peaks; plan refuses the mission (it has no tasks).
+TEST(ControlCli, WritesTheThreeRunsAndTheRatios) {
+  test::TempDir tmp("control");
+  const std::string mission = std::string(RNSPLAN_SOURCE_DIR) + "/missions/justin-left-arm-low-gain.json";
+  const test::CliRun run = test::runCli("control " + mission + " -o " + tmp.path().string());
+  ASSERT_EQ(run.exit_code, 0) << run.output();
+  EXPECT_NE(run.out.find("natural frequency 4 Hz"), std::string::npos) << run.out;
+  const nlohmann::json report = nlohmann::json::parse(std::ifstream(tmp.path() / "report.json"));
+  ASSERT_EQ(report["runs"].size(), 3u);
+  const double p0 = report["runs"][0]["phase_peak_reaction"][0], p1 = report["runs"][1]["phase_peak_reaction"][0];
+  EXPECT_NEAR(report["reaction_ratio"].get<double>(), p1 / p0, 1e-12);
+  EXPECT_LT(report["reaction_ratio"].get<double>(), 0.1);
+  for (const char* file : {"uncompensated.csv", "compensated.csv", "model-error.csv"}) {
+    std::ifstream in(tmp.path() / file);
+    std::string header;
+    std::getline(in, header);
+    EXPECT_EQ(header.rfind("t,deflection.pitch,deflection.roll,reaction.pitch,reaction.roll,error.driven,", 0), 0u)
+        << header;
+  }
+  const test::CliRun plan = test::runCli("plan " + mission + " -o " + tmp.path().string() + "/plan");
+  EXPECT_EQ(plan.exit_code, 2);
+  EXPECT_NE(plan.err.find("rnsplan control"), std::string::npos) << plan.err;
+}
+
+}  // namespace
+}  // namespace rnsplan
