@@ -5,7 +5,7 @@ _rnsplan() {
   prev=${COMP_WORDS[COMP_CWORD-1]}
   cmd=${COMP_WORDS[1]}
   if [[ $COMP_CWORD -eq 1 ]]; then
-    COMPREPLY=($(compgen -W "plan check inspect simulate regress --help --version" -- "$cur"))
+    COMPREPLY=($(compgen -W "plan check inspect simulate regress control --help --version" -- "$cur"))
     return
   fi
   case $prev in
@@ -19,6 +19,7 @@ _rnsplan() {
     inspect) opts="--q --frames --json --strict --help" ;;
     simulate) opts="--json --step --help" ;;
     regress) opts="-j --junit --bench --bench-json -o --help" ;;
+    control) opts="-o --output --quiet --help" ;;
   esac
   if [[ $cur == -* ]]; then
     COMPREPLY=($(compgen -W "$opts" -- "$cur"))

@@ -806,7 +806,7 @@ Mission parseMissionJson(const json& doc, const std::string& source_path) {
   const json& tasks = m.control && !Reader::find(doc, "tasks")
                           ? no_tasks
                           : r.require(doc, "", "tasks", "a non-empty array of tasks");
-  if (!tasks.is_array() || (tasks.empty() && !m.control))
+  if (!tasks.is_array() || (tasks.empty() && &tasks != &no_tasks))
     r.fail("/tasks", "expected a non-empty array of tasks, got " + describe(tasks) +
                          (tasks.is_array() ? " with none" : ""));
   FirstUse first_task;
