@@ -289,6 +289,16 @@ TEST(ControlCli, WritesTheThreeRunsAndTheRatios) {
   const test::CliRun plan = test::runCli("plan " + mission + " -o " + tmp.path().string() + "/plan");
   EXPECT_EQ(plan.exit_code, 2);
   EXPECT_NE(plan.err.find("rnsplan control"), std::string::npos) << plan.err;
+
+  // regress runs `control` for it and checks the ratio: a bound below the measured one fails.
+  nlohmann::json strict = nlohmann::json::parse(std::ifstream(mission));
+  strict["robot"]["urdf"] = std::string(RNSPLAN_SOURCE_DIR) + "/robots/justin/justin.urdf";
+  strict["control"]["duration_s"] = 0.8;  // the first phase is all the check needs
+  strict["expect"] = {{"reaction_ratio_max", 0.001}};
+  const std::string strict_file = tmp.file("strict.json", strict.dump());
+  const test::CliRun regress = test::runCli("regress " + strict_file + " -o " + tmp.path().string() + "/runs");
+  EXPECT_EQ(regress.exit_code, 1) << regress.output();
+  EXPECT_NE(regress.out.find("reaction_ratio_max: "), std::string::npos) << regress.output();
 }
 
 }  // namespace
