@@ -79,10 +79,12 @@ std::string tempDir(const std::string& name) {
   return dir.string();
 }
 
+// The planning missions of missions/ (not those `rnsplan control` runs: they have no tasks).
 std::vector<std::string> shippedMissions() {
   std::vector<std::string> out;
   for (const auto& e : std::filesystem::directory_iterator(kSource + "/missions"))
-    if (e.path().extension() == ".json") out.push_back(e.path().string());
+    if (e.path().extension() == ".json" && !parseMissionFile(e.path().string()).control)
+      out.push_back(e.path().string());
   std::sort(out.begin(), out.end());
   return out;
 }

@@ -16,6 +16,7 @@
 #include "dynamics/rns.hpp"
 #include "dynamics/rns_brackets.hpp"
 #include "mission/mission.hpp"
+#include "model/limits.hpp"
 #include "planners/mission_planner.hpp"
 
 namespace rnsplan::cli {
@@ -101,6 +102,17 @@ int runCheck(const CheckOptions& opt) {
   if (!scene.compensators.empty())
     std::printf("compensators %zu joints, cond(Hbar_c) %.3g at the start\n", scene.compensators.size(),
                 scene.compensator_condition);
+  if (mission.flexible_base) {
+    std::string springs;
+    const Mission::FlexibleBase& b = *mission.flexible_base;
+    for (std::size_t i = 0; i < b.coordinates.size(); ++i)
+      springs += (i ? ", " : "") + b.coordinates[i] + " K " + shortNumber(b.stiffness[i]) + " D " + shortNumber(b.damping[i]);
+    std::printf("base         on springs: %s; gravity (%g, %g, %g) m/s^2\n", springs.c_str(), mission.gravity.x(),
+                mission.gravity.y(), mission.gravity.z());
+  }
+  if (mission.control)
+    std::printf("control      rnsplan control: %zu compensating joints (%s), the rest driven\n",
+                mission.control->compensators.size(), joinNames(mission.control->compensators).c_str());
   std::printf("obstacles    %zu:", mission.environment.size());
   for (const auto& o : mission.environment) std::printf(" %s", o.name.c_str());
   std::printf("\n");
