@@ -8,6 +8,9 @@
 #include <limits>
 
 #include "dynamics/crba.hpp"
+#include "model/errors.hpp"
+#include "model/limits.hpp"
+#include "trajectory/csv_reader.hpp"
 
 namespace rnsplan {
 namespace {
@@ -26,9 +29,9 @@ FlexibleBaseSpec specOf(const Mission::FlexibleBase& base) {
 // roles and gains. operator() is the TorqueLaw; the last H_bc condition number is kept.
 class ReactionlessController {
  public:
-  ReactionlessController(const Mission& mission, const RobotModel& model, int k, const Eigen::VectorXd& q0,
+  ReactionlessController(const Mission& mission, const RobotModel& model, int k, const DrivenMotion& motion,
                          bool compensate)
-      : mission_(mission), model_(model), ws_(model), k_(k), n_(model.numJoints() - k), q0_(q0),
+      : mission_(mission), model_(model), ws_(model), k_(k), n_(model.numJoints() - k), motion_(motion),
         compensate_(compensate) {
     kp_.resize(n_);
     for (int j = 0; j < n_; ++j) {
@@ -42,7 +45,7 @@ class ReactionlessController {
   Eigen::VectorXd operator()(double t, const FlexibleState& x) {
     const int N = k_ + n_;
     Eigen::VectorXd q, dq, ddq;
-    splineMotion(*mission_.control, model_, q0_, t, q, dq, ddq);
+    motion_.at(t, q, dq, ddq);
     Eigen::VectorXd qd = Eigen::VectorXd::Zero(N), dqd = Eigen::VectorXd::Zero(N), ddqd = Eigen::VectorXd::Zero(N);
     qd.tail(n_) = q;
     dqd.tail(n_) = dq;
@@ -76,7 +79,8 @@ class ReactionlessController {
   const RobotModel& model_;
   Workspace ws_;
   int k_, n_;
-  Eigen::VectorXd q0_, kp_;
+  const DrivenMotion& motion_;
+  Eigen::VectorXd kp_;
   bool compensate_;
   std::vector<int> driven_, compensating_;
   double condition_ = 0.0;
@@ -119,24 +123,59 @@ Eigen::VectorXd compensatingAcceleration(const RobotModel& model, Workspace& ws,
   return -svd.solve(H_b * ddq_r + c_b);
 }
 
-void splineMotion(const Mission::Control& control, const RobotModel& model, const Eigen::VectorXd& q0, double t,
-                  Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) {
-  const int n = static_cast<int>(q0.size()), offset = model.numJoints() - n;
-  q = q0;
+DrivenMotion::DrivenMotion(const Mission& mission, const RobotModel& robot, const Eigen::VectorXd& q0)
+    : control_(*mission.control), q0_(q0), compensating_(robot.numJoints(), false) {
+  for (const std::string& name : control_.compensators) compensating_[*robot.findJoint(name)] = true;
+  for (const auto& [name, delta] : control_.motion) spline_.emplace_back(*robot.findJoint(name), delta);
+  if (control_.motion_csv_path.empty()) return;
+  samples_ = readTrajectoryCsv(control_.motion_csv_path, robot.jointNames()).trajectory.samples;
+  for (int j = 0; j < robot.numJoints(); ++j)
+    if (!compensating_[j] && std::abs(samples_.front().q(j) - q0(j)) > 1e-6)
+      throw InputError(mission.source, "/control/motion/csv",
+                       "the CSV starts joint \"" + robot.jointName(j) + "\" at " + shortNumber(samples_.front().q(j)) +
+                           ", the mission at " + shortNumber(q0(j)) + " (/start/joints): a driven joint would jump");
+  if (!(control_.duration_s > end()))
+    throw InputError(mission.source, "/control/duration_s", controlTooShort(control_.duration_s, end()));
+}
+
+double DrivenMotion::end() const {
+  if (samples_.empty()) return control_.motion_start_s + control_.motion_duration_s;
+  return control_.motion_start_s + samples_.back().t - samples_.front().t;
+}
+
+void DrivenMotion::at(double t, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) const {
+  const int n = static_cast<int>(q0_.size());
+  q = q0_;
   dq = Eigen::VectorXd::Zero(n);
   ddq = Eigen::VectorXd::Zero(n);
-  const double T = control.motion_duration_s;
-  const double s = std::clamp((t - control.motion_start_s) / T, 0.0, 1.0);
-  const bool moving = s > 0.0 && s < 1.0;
-  for (const auto& [name, delta] : control.motion) {
-    const int j = *model.findJoint(name) - offset;
-    // Third-order (cubic) spline at rest at both ends: 3 s^2 - 2 s^3.
-    q(j) += delta * s * s * (3.0 - 2.0 * s);
-    if (moving) {
-      dq(j) = delta * 6.0 * s * (1.0 - s) / T;
-      ddq(j) = delta * (6.0 - 12.0 * s) / (T * T);
+  if (samples_.empty()) {
+    const double T = control_.motion_duration_s;
+    const double s = std::clamp((t - control_.motion_start_s) / T, 0.0, 1.0);
+    const bool moving = s > 0.0 && s < 1.0;
+    for (const auto& [j, delta] : spline_) {
+      // Third-order (cubic) spline at rest at both ends: 3 s^2 - 2 s^3.
+      q(j) += delta * s * s * (3.0 - 2.0 * s);
+      if (moving) {
+        dq(j) = delta * 6.0 * s * (1.0 - s) / T;
+        ddq(j) = delta * (6.0 - 12.0 * s) / (T * T);
+      }
     }
+    return;
   }
+  const double tc = t - control_.motion_start_s + samples_.front().t;
+  Eigen::VectorXd qc, dqc, ddqc;
+  if (tc <= samples_.front().t || tc >= samples_.back().t) {
+    const TrajectorySample& s = tc <= samples_.front().t ? samples_.front() : samples_.back();
+    qc = s.q;
+    dqc = s.dq;
+    ddqc = Eigen::VectorXd::Zero(n);
+  } else {
+    const auto b = std::upper_bound(samples_.begin(), samples_.end(), tc,
+                                    [](double v, const TrajectorySample& s) { return v < s.t; });
+    hermite(*(b - 1), *b, tc, qc, dqc, ddqc);
+  }
+  for (int j = 0; j < n; ++j)
+    if (!compensating_[j]) q(j) = qc(j), dq(j) = dqc(j), ddq(j) = ddqc(j);
 }
 
 std::vector<double> alternatingMassScale(int bodies, double e) {
@@ -158,9 +197,11 @@ ControlExperiment runControlExperiment(const Mission& mission, const RobotModel&
                                             mission.flexible_base->coordinates.front()) -
                                   out.coordinates.begin());
   out.joints = robot.jointNames();
-  out.phase_ends = control.phases_s;
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(n);
   for (const auto& [name, value] : mission.start.joints) q0(*robot.findJoint(name)) = value;
+  const DrivenMotion motion(mission, robot, q0);
+  const double start = control.motion_start_s, end = motion.end();
+  out.phase_ends = control.phases_s.empty() ? std::vector<double>{0.5 * (start + end), end} : control.phases_s;
 
   {
     Workspace ws(nominal);
@@ -186,19 +227,19 @@ ControlExperiment runControlExperiment(const Mission& mission, const RobotModel&
                                                      spec, mission.start.base_pose.xyz, mission.start.base_pose.rpy)
                                  : nominal;
     Workspace ws(plant);
-    ReactionlessController controller(mission, nominal, k, q0, run.compensate);
+    ReactionlessController controller(mission, nominal, k, motion, run.compensate);
     const TorqueLaw law = [&](double t, const FlexibleState& x) { return controller(t, x); };
     FlexibleState x;
     x.q.resize(k + n);
     x.q << staticDeflection(plant, ws, springs, mission.gravity, q0), q0;
     x.dq = Eigen::VectorXd::Zero(k + n);
     const double reaction0 = -springForce(springs, x)(out.measured);
-    run.phase_peak.assign(control.phases_s.size() + 1, 0.0);
+    run.phase_peak.assign(out.phase_ends.size() + 1, 0.0);
     for (int i = 0; i <= steps; ++i) {
       const double t = i * h;
       const Eigen::VectorXd reaction = -springForce(springs, x);
       const std::size_t phase =
-          std::upper_bound(control.phases_s.begin(), control.phases_s.end(), t - 1e-12) - control.phases_s.begin();
+          std::upper_bound(out.phase_ends.begin(), out.phase_ends.end(), t - 1e-12) - out.phase_ends.begin();
       run.phase_peak[phase] = std::max(run.phase_peak[phase], std::abs(reaction(out.measured) - reaction0));
       if (i % every == 0 || i == steps) {
         ControlSample s;
@@ -208,7 +249,7 @@ ControlExperiment runControlExperiment(const Mission& mission, const RobotModel&
         s.tau = controller(t, x);
         s.condition = controller.condition();
         Eigen::VectorXd qd, dqd, ddqd;
-        splineMotion(control, robot, q0, t, qd, dqd, ddqd);
+        motion.at(t, qd, dqd, ddqd);
         s.driven_error = norm(x.q, controller.driven(), k, qd);
         s.compensating_error = norm(x.q, controller.compensating(), k, q0);
         run.condition_max = std::max(run.condition_max, s.condition);

@@ -21,6 +21,7 @@
 
 #include "dynamics/flexible_base.hpp"
 #include "mission/mission.hpp"
+#include "trajectory/trajectory.hpp"
 
 namespace rnsplan {
 
@@ -75,10 +76,25 @@ Eigen::VectorXd compensatingAcceleration(const RobotModel& model, Workspace& ws,
                                          const std::vector<int>& compensating, bool rns_rate,
                                          double* condition = nullptr);
 
-// The third-order spline of the driven joints at t: positions, rates, accelerations (n joints
-// of `robot`; the joints not in the motion hold their start values q0).
-void splineMotion(const Mission::Control& control, const RobotModel& robot, const Eigen::VectorXd& q0, double t,
-                  Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq);
+// The driven subsystem's reference (n joints of `robot`, model order): the mission's third-order
+// spline of some joints (the others at their start q0), or the cubic Hermite interpolant of a
+// trajectory CSV's q and dq (every driven joint; before its first sample and after its last it
+// holds them). The compensating joints stay at q0.
+class DrivenMotion {
+ public:
+  // Reads the CSV, if the mission names one: it needs the columns of every joint of `robot`, and
+  // its first sample must be the start configuration of the driven joints (InputError otherwise).
+  DrivenMotion(const Mission& mission, const RobotModel& robot, const Eigen::VectorXd& q0);
+  void at(double t, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) const;
+  double end() const;  // when the motion ends, s
+
+ private:
+  const Mission::Control& control_;
+  Eigen::VectorXd q0_;
+  std::vector<bool> compensating_;
+  std::vector<std::pair<int, double>> spline_;  // joint, displacement
+  std::vector<TrajectorySample> samples_;       // CSV
+};
 
 // Link i's mass scale of the model error: 1 + e for even i, 1 - e for odd i (base first).
 std::vector<double> alternatingMassScale(int bodies, double e);

@@ -40,16 +40,6 @@ double rotationAngle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return Eigen::AngleAxisd(a.inverse() * b).angle();
 }
 
-// Cubic Hermite interpolant of (q, dq) between two samples, with its first and second time
-// derivatives.
-void hermite(const TrajectorySample& a, const TrajectorySample& b, double t, Eigen::VectorXd& q,
-             Eigen::VectorXd& dq, Eigen::VectorXd& ddq) {
-  const double h = b.t - a.t, u = (t - a.t) / h, u2 = u * u, u3 = u2 * u;
-  q = (2 * u3 - 3 * u2 + 1) * a.q + (u3 - 2 * u2 + u) * h * a.dq + (-2 * u3 + 3 * u2) * b.q + (u3 - u2) * h * b.dq;
-  dq = (6 * u2 - 6 * u) / h * (a.q - b.q) + (3 * u2 - 4 * u + 1) * a.dq + (3 * u2 - 2 * u) * b.dq;
-  ddq = (12 * u - 6) / (h * h) * (a.q - b.q) + (6 * u - 4) / h * a.dq + (6 * u - 2) / h * b.dq;
-}
-
 // " (name)", or nothing for an empty name.
 std::string joinedName(const std::string& name) { return name.empty() ? "" : " (" + name + ")"; }
 

@@ -10,6 +10,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
 
 #include "cli_run.hpp"
 #include "dynamics/crba.hpp"
@@ -166,6 +167,7 @@ TEST(ReactionlessControl, CompensatingAccelerationNullsTheRigidBaseWrench) {
     for (const std::string& j : c.compensators) compensating.push_back(*f.robot.findJoint(j));
     Eigen::VectorXd q0 = Eigen::VectorXd::Zero(n);
     for (const auto& [joint, value] : f.mission.start.joints) q0(*f.robot.findJoint(joint)) = value;
+    const DrivenMotion motion(f.mission, f.robot, q0);
     Workspace ws(flex);
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -173,7 +175,7 @@ TEST(ReactionlessControl, CompensatingAccelerationNullsTheRigidBaseWrench) {
     for (int s = 0; s <= 50; ++s) {
       const double t = c.motion_start_s + c.motion_duration_s * s / 50.0;
       Eigen::VectorXd qj, dqj, ddqj;
-      splineMotion(c, f.robot, q0, t, qj, dqj, ddqj);
+      motion.at(t, qj, dqj, ddqj);
       Eigen::VectorXd q(N), dq = Eigen::VectorXd::Zero(N), ddq = Eigen::VectorXd::Zero(N);
       q << 0.01 * u(rng), 0.01 * u(rng), qj;
       for (int j : compensating) q(k + j) += 0.2 * u(rng);
@@ -208,7 +210,7 @@ TEST(ReactionlessControl, TorquesAreEquationsEightAndNine) {
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(n);
   for (const auto& [joint, value] : f.mission.start.joints) q0(*f.robot.findJoint(joint)) = value;
   Eigen::VectorXd qj, dqj, ddqj;
-  splineMotion(c, f.robot, q0, c.motion_start_s + 0.1 * c.motion_duration_s, qj, dqj, ddqj);
+  DrivenMotion(f.mission, f.robot, q0).at(c.motion_start_s + 0.1 * c.motion_duration_s, qj, dqj, ddqj);
   Eigen::VectorXd q(N), dq = Eigen::VectorXd::Zero(N), ddq = Eigen::VectorXd::Zero(N);
   q << 0.0, 0.0, qj;
   ddq.tail(n) = ddqj;
@@ -232,6 +234,59 @@ TEST(ReactionlessControl, TorquesAreEquationsEightAndNine) {
   const Eigen::VectorXd tau_c = (block(comp, driven, false) - block(comp, comp, false) * pinv * H_br) * ddq_r;
   for (std::size_t i = 0; i < driven.size(); ++i) EXPECT_NEAR(tau(driven[i]), tau_r(i), 1e-9 * (1.0 + tau_r.norm()));
   for (std::size_t i = 0; i < comp.size(); ++i) EXPECT_NEAR(tau(comp[i]), tau_c(i), 1e-9 * (1.0 + tau_c.norm()));
+}
+
+// A trajectory CSV as the driven motion: the mission's spline written as samples (q, dq every
+// 5 ms) is one cubic per joint, which the CSV's cubic Hermite interpolant reproduces exactly, so
+// the experiment gives the spline's peaks. A CSV not starting at the start configuration is
+// refused.
+TEST(ReactionlessControl, CsvMotionReproducesTheSpline) {
+  const JustinFixture f("justin-left-arm-low-gain");
+  Mission spline = f.mission;
+  spline.control->duration_s = 0.8;  // the motion and a little settling
+  spline.control->model_error_mass_fraction = 0.0;
+  const int n = f.robot.numJoints();
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(n);
+  for (const auto& [joint, value] : f.mission.start.joints) q0(*f.robot.findJoint(joint)) = value;
+  Mission no_delay = spline;
+  no_delay.control->motion_start_s = 0.0;
+  const DrivenMotion motion(no_delay, f.robot, q0);
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << "t";
+  for (const std::string& j : f.robot.jointNames()) csv << ",q." << j << ",dq." << j;
+  csv << "\n";
+  for (int i = 0; i <= 110; ++i) {
+    Eigen::VectorXd q, dq, ddq;
+    motion.at(0.005 * i, q, dq, ddq);
+    csv << 0.005 * i;
+    for (int j = 0; j < n; ++j) csv << "," << q(j) << "," << dq(j);
+    csv << "\n";
+  }
+  test::TempDir tmp("csv_motion");
+  Mission from_csv = spline;
+  from_csv.control->motion.clear();
+  from_csv.control->motion_csv_path = tmp.file("motion.csv", csv.str());
+  const ControlExperiment a = runControlExperiment(spline, f.robot, 0.01);
+  const ControlExperiment b = runControlExperiment(from_csv, f.robot, 0.01);
+  ASSERT_EQ(a.runs.size(), 2u);
+  ASSERT_EQ(b.runs.size(), 2u);
+  EXPECT_EQ(a.phase_ends, b.phase_ends);
+  for (std::size_t r = 0; r < 2; ++r)
+    for (std::size_t p = 0; p < a.runs[r].phase_peak.size(); ++p)
+      EXPECT_NEAR(a.runs[r].phase_peak[p], b.runs[r].phase_peak[p], 1e-6 * (1.0 + a.runs[r].phase_peak[p]));
+
+  Mission bad = from_csv;
+  bad.start.joints["left_j2"] = 0.6;  // the CSV starts left_j2 at 0.5236, but left_j2 compensates: fine
+  EXPECT_NO_THROW(runControlExperiment(bad, f.robot, 0.01));
+  bad = from_csv;
+  bad.start.joints["right_j4"] = -0.3;  // a driven joint
+  try {
+    runControlExperiment(bad, f.robot, 0.01);
+    ADD_FAILURE() << "a CSV that does not start at the start configuration was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("would jump"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ReactionlessControl, MissionKeysAreChecked) {

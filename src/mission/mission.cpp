@@ -530,14 +530,24 @@ Mission::Control parseControl(const Reader& r, const json& j, const std::string&
   c.compensators = r.names(r.require(j, p, "compensators", "the joints that null the base reaction"),
                            child(p, "compensators"), "joint name", true);
   const std::string pm = child(p, "motion");
-  const json& m = r.require(j, p, "motion", "{\"spline\": {\"joints\": {...}, \"duration_s\": T}}");
-  r.object(m, pm, {"spline"});
-  const std::string ps = child(pm, "spline");
-  const json& s = r.require(m, pm, "spline", "a third-order spline of some driven joints");
-  r.object(s, ps, {"joints", "start_s", "duration_s"});
-  c.motion = r.joints(r.require(s, ps, "joints", "joint -> displacement, rad (m)"), child(ps, "joints"), true);
-  if (const json* v = Reader::find(s, "start_s")) c.motion_start_s = r.nonNegative(*v, child(ps, "start_s"), "s");
-  c.motion_duration_s = r.inRange(r.require(s, ps, "duration_s", "s"), child(ps, "duration_s"), limits::kControlDuration);
+  const json& m = r.require(j, p, "motion", "{\"spline\": {\"joints\": {...}, \"duration_s\": T}} or {\"csv\": FILE}");
+  r.object(m, pm, {"spline", "csv", "start_s"});
+  const json* spline = Reader::find(m, "spline");
+  const json* csv = Reader::find(m, "csv");
+  if (!spline == !csv) r.fail(pm, "give exactly one of \"spline\" (a cubic of some driven joints) and \"csv\" (a trajectory CSV)");
+  if (csv) {
+    c.motion_csv_path = r.existingFile(r.string(*csv, child(pm, "csv"), "trajectory CSV, relative to the mission file"),
+                                       child(pm, "csv"), "trajectory CSV");
+    if (const json* v = Reader::find(m, "start_s")) c.motion_start_s = r.nonNegative(*v, child(pm, "start_s"), "s");
+  } else {
+    if (Reader::find(m, "start_s")) r.fail(child(pm, "start_s"), "a spline's start goes in /control/motion/spline/start_s");
+    const std::string ps = child(pm, "spline");
+    r.object(*spline, ps, {"joints", "start_s", "duration_s"});
+    c.motion = r.joints(r.require(*spline, ps, "joints", "joint -> displacement, rad (m)"), child(ps, "joints"), true);
+    if (const json* v = Reader::find(*spline, "start_s")) c.motion_start_s = r.nonNegative(*v, child(ps, "start_s"), "s");
+    c.motion_duration_s =
+        r.inRange(r.require(*spline, ps, "duration_s", "s"), child(ps, "duration_s"), limits::kControlDuration);
+  }
   const std::string pg = child(p, "gains");
   const json& g = r.require(j, p, "gains", "{\"kp\": {joint: N m/rad, ...}, \"damping_ratio\": 0.7}");
   r.object(g, pg, {"kp", "kd", "damping_ratio"});
@@ -558,10 +568,8 @@ Mission::Control parseControl(const Reader& r, const json& j, const std::string&
     c.rns_rate = r.choice(*v, child(p, "compensating_rate"), {"rns", "zero"}) == 0;
   if (const json* v = Reader::find(j, "duration_s"))
     c.duration_s = r.inRange(*v, child(p, "duration_s"), limits::kControlDuration);
-  if (!(c.duration_s > c.motion_start_s + c.motion_duration_s))
-    r.fail(child(p, "duration_s"), shortNumber(c.duration_s) + " s ends before the motion does (at " +
-                                       shortNumber(c.motion_start_s + c.motion_duration_s) +
-                                       " s); simulate past it to see the settling");
+  if (c.motion_csv_path.empty() && !(c.duration_s > c.motion_start_s + c.motion_duration_s))
+    r.fail(child(p, "duration_s"), controlTooShort(c.duration_s, c.motion_start_s + c.motion_duration_s));
   if (const json* v = Reader::find(j, "step_s")) c.step_s = r.inRange(*v, child(p, "step_s"), limits::kControlStep);
   if (c.duration_s / c.step_s > limits::kMaxControlSteps)
     r.fail(child(p, "step_s"), shortNumber(c.duration_s) + " s at a step of " + shortNumber(c.step_s) + " s is " +
@@ -576,8 +584,6 @@ Mission::Control parseControl(const Reader& r, const json& j, const std::string&
         r.fail(child(pp, i), "phase ends must increase and lie within duration_s (" + shortNumber(c.duration_s) + " s)");
       c.phases_s.push_back(t);
     }
-  } else {
-    c.phases_s = {c.motion_start_s + 0.5 * c.motion_duration_s, c.motion_start_s + c.motion_duration_s};
   }
   if (const json* v = Reader::find(j, "model_error")) {
     const std::string pe = child(p, "model_error");
@@ -988,6 +994,11 @@ void validateMissionAgainstRobot(const Mission& m, const RobotModel& model) {
       if (!c.kp.count(name))
         r.fail("/control/gains/kp", "no P gain for joint " + quote(name) + "; every moving joint needs one (N m/rad)");
   }
+}
+
+std::string controlTooShort(double duration_s, double motion_end_s) {
+  return shortNumber(duration_s) + " s ends before the motion does (at " + shortNumber(motion_end_s) +
+         " s); simulate past it to see the settling";
 }
 
 std::vector<std::string> wrapContinuousJointGoals(Mission& m, const RobotModel& model) {

@@ -132,20 +132,22 @@ struct Mission {
 
   // The dynamic reactionless control experiment of `rnsplan control` (Wimböck et al., IROS
   // 2009, eqs. 7-11; planners/reactionless_control.hpp). The driven subsystem is every joint not
-  // in `compensators`: the joints of `motion` follow a third-order spline, the others hold
-  // their start positions.
+  // in `compensators`: with a spline, the joints of `motion` follow a third-order spline and the
+  // others hold their start positions; with a CSV (motion_csv_path), every driven joint follows
+  // the CSV's cubic Hermite interpolant, shifted by motion_start_s.
   struct Control {
     std::vector<std::string> compensators;  // at least one; not in motion
-    JointValues motion;                     // joint -> displacement (rad, m), at least one
+    JointValues motion;                     // spline: joint -> displacement (rad, m), at least one
+    std::string motion_csv_path;            // CSV: resolved path (exists); empty for a spline
     double motion_start_s = 0.0;            // >= 0
-    double motion_duration_s = 0.5;         // > 0
+    double motion_duration_s = 0.5;         // spline: > 0
     JointValues kp;                         // every moving joint: P gain, N m/rad (N/m), > 0
     double damping_ratio = 0.7;             // K_d = 2 ratio sqrt(K_p H_jj(q)), > 0
     JointValues kd;                         // explicit K_d (N m s/rad) of some joints, >= 0
     bool rns_rate = true;                   // compensating desired rate: "rns" (true) or "zero"
     double duration_s = 1.5;                // simulated time, > motion end
     double step_s = 5e-4;                   // RK4 step, s
-    std::vector<double> phases_s;           // ends of the analysis phases (acceleration, ...), increasing
+    std::vector<double> phases_s;           // ends of the analysis phases, increasing; empty: the motion's middle and end
     double model_error_mass_fraction = 0.1; // +-fraction on the simulated links' masses; 0 = none
     double condition_warning = 100.0;       // warn when cond(H_bc) exceeds it, >= 1
   };
@@ -214,6 +216,9 @@ RobotModel loadMissionRobot(const Mission& mission, bool strict_inertia = false)
 // limits, wheels are continuous joints on the base (validateWheels), compensators are not wheels
 // and goals do not name wheels.
 void validateMissionAgainstRobot(const Mission& mission, const RobotModel& model);
+
+// The message for a /control/duration_s that does not reach past the driven motion's end (s).
+std::string controlTooShort(double duration_s, double motion_end_s);
 
 // Goals of continuous joints moved by whole turns to the equivalent angle nearest the joint's
 // start value (the planner bounds a continuous joint to one turn either way of its start, so

@@ -27,6 +27,16 @@ struct Trajectory {
   std::vector<TaskSpan> tasks;
 };
 
+// Cubic Hermite interpolant of (q, dq) between samples a and b at time t in [a.t, b.t], with its
+// first and second time derivatives (simulate's reference motion; control's CSV motion).
+inline void hermite(const TrajectorySample& a, const TrajectorySample& b, double t, Eigen::VectorXd& q,
+                    Eigen::VectorXd& dq, Eigen::VectorXd& ddq) {
+  const double h = b.t - a.t, u = (t - a.t) / h, u2 = u * u, u3 = u2 * u;
+  q = (2 * u3 - 3 * u2 + 1) * a.q + (u3 - 2 * u2 + u) * h * a.dq + (-2 * u3 + 3 * u2) * b.q + (u3 - u2) * h * b.dq;
+  dq = (6 * u2 - 6 * u) / h * (a.q - b.q) + (3 * u2 - 4 * u + 1) * a.dq + (3 * u2 - 2 * u) * b.dq;
+  ddq = (12 * u - 6) / (h * h) * (a.q - b.q) + (6 * u - 4) / h * a.dq + (6 * u - 2) / h * b.dq;
+}
+
 // Per-wheel schedule derived from the samples: speed (rad/s), momentum I_axial * speed
 // (N m s), torque I_axial * d(speed)/dt (N m, central differences).
 struct WheelSchedule {
