@@ -10,7 +10,8 @@
 // regulated to its start configuration (q_c^d = q_c(0)). The paper asks for dq_c^d = 0 as the
 // final state; during the motion rnsplan uses the RNS rate above, so that the damping does not
 // oppose the feedforward motion (docs/justin.md shows both readings). K_d is configuration
-// dependent, 2 zeta sqrt(K_p,j H_jj(q)) (a diagonal simplification of Justin's damping design).
+// dependent, 2 zeta sqrt(K_p,j H_jj(q)) (a diagonal simplification of Justin's damping design),
+// unless the mission gives it for a joint (control.gains.kd).
 // The simulation integrates the true robot (a model error: its link masses differ from the
 // controller's) with the controller evaluated at every RK4 stage.
 #pragma once

@@ -289,6 +289,21 @@ TEST(ReactionlessControl, CsvMotionReproducesTheSpline) {
   }
 }
 
+// The paper's necessary condition: cond(H_bc) along the motion, warned about above the mission's
+// bound. Set 1's torso columns give 13.5, set 2's arm alone about 1.2 (docs/justin.md).
+TEST(ReactionlessControl, BadlyConditionedCouplingIsWarnedAbout) {
+  JustinFixture f("justin-left-arm-torso");
+  f.mission.control->duration_s = 0.7;
+  f.mission.control->model_error_mass_fraction = 0.0;
+  f.mission.control->condition_warning = 5.0;
+  const ControlExperiment e = runControlExperiment(f.mission, f.robot, 0.01);
+  ASSERT_EQ(e.warnings.size(), 1u);
+  EXPECT_NE(e.warnings[0].find("cond(H_bc)"), std::string::npos) << e.warnings[0];
+  EXPECT_GT(e.runs[1].condition_max, 5.0);
+  f.mission.control->condition_warning = 100.0;
+  EXPECT_TRUE(runControlExperiment(f.mission, f.robot, 0.01).warnings.empty());
+}
+
 TEST(ReactionlessControl, MissionKeysAreChecked) {
   const std::string dir = std::string(RNSPLAN_SOURCE_DIR) + "/missions/";
   nlohmann::json base = nlohmann::json::parse(std::ifstream(dir + "justin-left-arm.json"));
