@@ -108,8 +108,9 @@ int runControl(const ControlCliOptions& opt) {
   const RobotModel robot = loadMissionRobot(mission);
   validateMissionAgainstRobot(mission, robot);
   const std::string dir = opt.out_dir.empty() ? "out/" + mission.name : opt.out_dir;
-  OutputFolder out(dir, {"uncompensated.csv", "compensated.csv", "model-error.csv", "report.json"},
-                   {opt.mission, mission.robot.urdf_path});
+  std::vector<std::string> inputs{opt.mission, mission.robot.urdf_path};
+  if (!mission.control->motion_csv_path.empty()) inputs.push_back(mission.control->motion_csv_path);
+  OutputFolder out(dir, {"uncompensated.csv", "compensated.csv", "model-error.csv", "report.json"}, inputs);
   const ControlExperiment e = runControlExperiment(mission, robot, mission.output.dt);
   for (const ControlRun& run : e.runs) out.write(run.name + ".csv", runCsv(e, run));
   out.write("report.json", reportJson(mission, e).dump(2) + "\n");

@@ -475,7 +475,12 @@ void printRegressTable(const std::vector<MissionFile>& missions, const std::vect
               "clear. [m]", "wheels", "result");
   for (std::size_t i = 0; i < missions.size(); ++i) {
     const Verdict& v = verdicts[i];
-    if (v.metrics) {
+    if (v.metrics && missions[i].mission->control) {
+      // rnsplan control: no plan to measure; the result names the ratios its expect block bounds.
+      std::printf("%-*s  %-6s %9s %9s %13s %10s %7s  %s (reaction ratio %.3g, with the model error %.3g)\n", w,
+                  missions[i].name.c_str(), "-", "-", "-", "-", "-", "-", resultText(v).c_str(), v.metrics->reaction_ratio,
+                  v.metrics->reaction_ratio_model_error);
+    } else if (v.metrics) {
       // An unsolved plan has no trajectory to measure: only its planning time is shown.
       const Metrics& m = *v.metrics;
       char duration[16] = "-", attitude[16] = "-", clear[16] = "-", wheels[16] = "-";
