@@ -243,7 +243,8 @@ TEST(ReactionlessControl, TorquesAreEquationsEightAndNine) {
 TEST(ReactionlessControl, CsvMotionReproducesTheSpline) {
   const JustinFixture f("justin-left-arm-low-gain");
   Mission spline = f.mission;
-  spline.control->duration_s = 0.8;  // the motion and a little settling
+  spline.control->duration_s = 0.7;  // the motion and a little settling, at a 1 ms step
+  spline.control->step_s = 1e-3;
   spline.control->model_error_mass_fraction = 0.0;
   const int n = f.robot.numJoints();
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(n);
@@ -293,7 +294,8 @@ TEST(ReactionlessControl, CsvMotionReproducesTheSpline) {
 // bound. Set 1's torso columns give 13.5, set 2's arm alone about 1.2 (docs/justin.md).
 TEST(ReactionlessControl, BadlyConditionedCouplingIsWarnedAbout) {
   JustinFixture f("justin-left-arm-torso");
-  f.mission.control->duration_s = 0.7;
+  f.mission.control->duration_s = 0.4;  // through the acceleration phase, at a 2 ms step
+  f.mission.control->step_s = 2e-3;
   f.mission.control->model_error_mass_fraction = 0.0;
   f.mission.control->condition_warning = 5.0;
   const ControlExperiment e = runControlExperiment(f.mission, f.robot, 0.01);
@@ -341,7 +343,13 @@ TEST(ReactionlessControl, MissionKeysAreChecked) {
 TEST(ControlCli, WritesTheThreeRunsAndTheRatios) {
   test::TempDir tmp("control");
   const std::string mission = std::string(RNSPLAN_SOURCE_DIR) + "/missions/justin-left-arm-low-gain.json";
-  const test::CliRun run = test::runCli("control " + mission + " -o " + tmp.path().string());
+  // The mission through the end of its motion at a 1 ms step (fast enough under the sanitizers).
+  nlohmann::json shorter = nlohmann::json::parse(std::ifstream(mission));
+  shorter["robot"]["urdf"] = std::string(RNSPLAN_SOURCE_DIR) + "/robots/justin/justin.urdf";
+  shorter["control"]["duration_s"] = 0.7;
+  shorter["control"]["step_s"] = 1e-3;
+  shorter["output"]["dt"] = 0.01;
+  const test::CliRun run = test::runCli("control " + tmp.file("short.json", shorter.dump()) + " -o " + tmp.path().string());
   ASSERT_EQ(run.exit_code, 0) << run.output();
   EXPECT_NE(run.out.find("natural frequency 4 Hz"), std::string::npos) << run.out;
   const nlohmann::json report = nlohmann::json::parse(std::ifstream(tmp.path() / "report.json"));
@@ -361,9 +369,10 @@ TEST(ControlCli, WritesTheThreeRunsAndTheRatios) {
   EXPECT_NE(plan.err.find("rnsplan control"), std::string::npos) << plan.err;
 
   // regress runs `control` for it and checks the ratio: a bound below the measured one fails.
-  nlohmann::json strict = nlohmann::json::parse(std::ifstream(mission));
-  strict["robot"]["urdf"] = std::string(RNSPLAN_SOURCE_DIR) + "/robots/justin/justin.urdf";
-  strict["control"]["duration_s"] = 0.8;  // the first phase is all the check needs
+  nlohmann::json strict = shorter;
+  strict["control"]["duration_s"] = 0.65;  // just past the motion
+  strict["control"]["phases_s"] = {0.35};
+  strict["control"]["model_error"]["mass_fraction"] = 0.0;
   strict["expect"] = {{"reaction_ratio_max", 0.001}};
   const std::string strict_file = tmp.file("strict.json", strict.dump());
   const test::CliRun regress = test::runCli("regress " + strict_file + " -o " + tmp.path().string() + "/runs");
