@@ -5,7 +5,7 @@ _rnsplan() {
   prev=${COMP_WORDS[COMP_CWORD-1]}
   cmd=${COMP_WORDS[1]}
   if [[ $COMP_CWORD -eq 1 ]]; then
-    COMPREPLY=($(compgen -W "plan check inspect simulate regress identify --help --version" -- "$cur"))
+    COMPREPLY=($(compgen -W "plan check inspect simulate regress identify control --help --version" -- "$cur"))
     return
   fi
   case $prev in
@@ -20,6 +20,7 @@ _rnsplan() {
     simulate) opts="--json --step --servo --record --noise --noise-seed --help" ;;
     identify) opts="--unknown -o --output --json --design --duration --harmonics --evaluations --seed --help" ;;
     regress) opts="-j --junit --bench --bench-json -o --help" ;;
+    control) opts="-o --output --quiet --help" ;;
   esac
   if [[ $cur == -* ]]; then
     COMPREPLY=($(compgen -W "$opts" -- "$cur"))

@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   setupSimulate(app, exit_code);
   setupRegress(app, exit_code);
   setupIdentify(app, exit_code);
+  setupControl(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
