@@ -822,7 +822,6 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
 }
 
 nlohmann::json reportJson(const Mission& mission, const MissionPlan& plan) {
-  const auto finite = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   nlohmann::json j;
   j["rnsplan_version"] = RNSPLAN_VERSION;
   j["mission"] = mission.name;
@@ -845,7 +844,7 @@ nlohmann::json reportJson(const Mission& mission, const MissionPlan& plan) {
                      {"moving_joints", r.moving_joints},
                      {"attitude_error_rad", r.attitude_error_rad},
                      {"baseline_attitude_error_rad", r.baseline_attitude_error_rad},
-                     {"clearance_m", finite(r.clearance_m)},
+                     {"clearance_m", finiteOrNull(r.clearance_m)},
                      {"position_error_m", r.goal_errors.position_m},
                      {"orientation_error_rad", r.goal_errors.orientation_rad},
                      {"joint_error_rad", r.goal_errors.joint_rad}};
@@ -854,7 +853,7 @@ nlohmann::json reportJson(const Mission& mission, const MissionPlan& plan) {
   }
   j["tasks"] = tasks;
   j["attitude_error_rad_max"] = plan.attitude_error_rad_max;
-  j["clearance_m_min"] = finite(plan.clearance_m_min);
+  j["clearance_m_min"] = finiteOrNull(plan.clearance_m_min);
   j["wheel_speed_fraction_max"] = plan.wheel_speed_fraction_max;
   j["wheel_torque_fraction_max"] = plan.wheel_torque_fraction_max;
   // Peak fraction of each limit over the written samples, with the joint where it peaks.

@@ -13,6 +13,7 @@
 #include "model/errors.hpp"
 #include "model/robot_model.hpp"
 #include "planners/reactionless_control.hpp"
+#include "trajectory/export.hpp"
 #include "trajectory/output_folder.hpp"
 
 namespace rnsplan::cli {
@@ -44,7 +45,6 @@ std::string runCsv(const ControlExperiment& e, const ControlRun& run) {
   return o.str();
 }
 
-nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 nlohmann::json reportJson(const Mission& mission, const ControlExperiment& e) {
   nlohmann::json r;

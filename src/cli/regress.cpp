@@ -44,6 +44,7 @@
 #include "mission/mission.hpp"
 #include "model/errors.hpp"
 #include "model/input_file.hpp"
+#include "trajectory/export.hpp"
 #include "trajectory/output_folder.hpp"
 
 extern char** environ;
@@ -591,7 +592,6 @@ struct BenchSummary {
   json per_run = json::array();
 };
 
-json finiteOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 BenchSummary summarize(const MissionFile& m, const std::vector<Run>& runs, const std::vector<RunResult>& results,
                        std::size_t index) {

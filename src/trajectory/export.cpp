@@ -1,6 +1,7 @@
 // CSV/JSON formatting of trajectories, the bound on their size and the warning for large ones.
 #include "trajectory/export.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "model/errors.hpp"
@@ -19,6 +20,8 @@ void put(std::string& out, double v) {
 double trajectoryColumns(std::size_t joints) { return 1.0 + 2.0 * static_cast<double>(joints) + 7.0; }
 
 }  // namespace
+
+nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 std::string trajectoryCsv(const Trajectory& tr, bool with_twist) {
   std::string out = "t";
