@@ -235,6 +235,17 @@ MissionScene loadMissionScene(const Mission& mission) {
   CollisionWorldOptions options;
   options.padding_m = mission.robot.padding_m;
   options.disabled_pairs = mission.robot.disabled_collisions;
+  if (!mission.robot.srdf_path.empty())
+    scene.srdf_path = mission.robot.srdf_path;
+  else if (const auto beside = srdfBesideUrdf(mission.robot.urdf_path))
+    scene.srdf_path = *beside;
+  if (!scene.srdf_path.empty()) {
+    const Srdf srdf = readSrdf(scene.srdf_path);
+    checkSrdfAgainstRobot(srdf, *model, scene.srdf_path);
+    scene.srdf_disabled = srdf.disabled;
+  }
+  // The SRDF's pairs come after the mission's: a bad link name is reported at its mission place.
+  for (const DisabledCollision& d : scene.srdf_disabled) options.disabled_pairs.emplace_back(d.link1, d.link2);
   options.input_file = mission.source;
   options.disabled_pairs_place = "/robot/disabled_collisions";
   scene.world = std::make_shared<CollisionWorld>(*model, std::move(obstacles), options);
@@ -309,7 +320,12 @@ MissionScene loadMissionScene(const Mission& mission) {
         movable = true;
     }
     if (movable) os << "; move the start joints or the obstacles";
-    if (disable.tellp() > 0) os << "; pairs that touch by design go in /robot/disabled_collisions: " << disable.str();
+    if (disable.tellp() > 0) {
+      const std::string srdf = scene.srdf_path.empty() ? srdfPathForUrdf(mission.robot.urdf_path) : scene.srdf_path;
+      os << "; pairs that touch by design go in /robot/disabled_collisions: " << disable.str()
+         << "; or let `rnsplan collisions " << mission.robot.urdf_path << " -o " << srdf
+         << "` write every such pair of the robot into the SRDF that check and plan read";
+    }
     os << ". q: " << configurationText(*model, scene.q_start);
     throw InputError(mission.source, "/start", os.str());
   }

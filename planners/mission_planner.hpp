@@ -16,6 +16,7 @@
 #include "collision/collision_world.hpp"
 #include "mission/mission.hpp"
 #include "model/robot_model.hpp"
+#include "model/srdf.hpp"
 #include "planners/rns_planner.hpp"
 #include "trajectory/sample_limits.hpp"
 #include "trajectory/trajectory.hpp"
@@ -32,6 +33,10 @@ struct MissionScene {
   std::vector<int> wheels;              // joint indices of the mission's reaction wheels
   std::vector<int> compensators;        // joint indices of reaction.compensators
   double compensator_condition = INFINITY;  // cond(Hbar_c) of the compensators at the start
+  // The SRDF whose disable_collisions the world uses (robot.srdf, or the one beside the URDF;
+  // empty: none) and its entries, with /robot/disabled_collisions added to the world as well.
+  std::string srdf_path;
+  std::vector<DisabledCollision> srdf_disabled;
 };
 
 // Loads the URDF, checks the mission against it, builds the collision world, and checks the

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <variant>
 
@@ -29,6 +30,25 @@ std::string jointList(const RobotModel& model, const std::vector<int>& joints) {
   std::string out;
   for (int j : joints) out += (out.empty() ? "" : " ") + model.jointName(j);
   return out.empty() ? "none" : out;
+}
+
+// The self pairs the collision checks leave out, and where they come from: the SRDF (by reason)
+// and /robot/disabled_collisions.
+std::string disabledPairsText(const Mission& mission, const MissionScene& scene) {
+  std::string out;
+  if (!scene.srdf_path.empty()) {
+    std::map<std::string, int> reasons;
+    for (const DisabledCollision& d : scene.srdf_disabled) ++reasons[d.reason.empty() ? "no reason" : d.reason];
+    out = scene.srdf_path + ": " + std::to_string(scene.srdf_disabled.size()) + " link pairs not checked";
+    std::string by;
+    for (const auto& [reason, count] : reasons) by += (by.empty() ? "" : ", ") + std::to_string(count) + " " + reason;
+    if (!by.empty()) out += " (" + by + ")";
+  } else {
+    out = "no SRDF (none named in robot.srdf, none at " + srdfPathForUrdf(mission.robot.urdf_path) + ")";
+  }
+  if (!mission.robot.disabled_collisions.empty())
+    out += "; /robot/disabled_collisions: " + std::to_string(mission.robot.disabled_collisions.size()) + " link pairs";
+  return out;
 }
 
 // What the wheels do in each mode (mission_planner.hpp: taskSystem, planMission).
@@ -104,6 +124,8 @@ int runCheck(const CheckOptions& opt) {
   std::printf("obstacles    %zu:", mission.environment.size());
   for (const auto& o : mission.environment) std::printf(" %s", o.name.c_str());
   std::printf("\n");
+
+  std::printf("collisions   %s\n", disabledPairsText(mission, scene).c_str());
 
   CollisionWorkspace cws(*scene.world);
   ClearanceResult near;

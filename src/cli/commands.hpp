@@ -26,5 +26,6 @@ void setupPlan(CLI::App& app, int& exit_code);
 void setupCheck(CLI::App& app, int& exit_code);
 void setupSimulate(CLI::App& app, int& exit_code);
 void setupRegress(CLI::App& app, int& exit_code);
+void setupCollisions(CLI::App& app, int& exit_code);
 
 }  // namespace rnsplan::cli

@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
   setupInspect(app, exit_code);
   setupSimulate(app, exit_code);
   setupRegress(app, exit_code);
+  setupCollisions(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -338,28 +338,38 @@ std::optional<std::string> shapeAtFramePoint(const CollisionWorld& world, const 
   return std::nullopt;
 }
 
-std::optional<std::string> touchingByDesign(const CollisionWorld& world, const Eigen::Isometry3d& X_IB,
-                                            const CollisionPair& pair) {
-  const RobotModel& model = world.model();
-  const int a = model.frames()[*model.findFrame(pair.link)].body, b = model.frames()[*model.findFrame(pair.other)].body;
+void sampleConfiguration(const RobotModel& model, std::mt19937& random, Eigen::VectorXd& q) {
+  q.resize(model.numJoints());
+  for (int j = 0; j < model.numJoints(); ++j) {
+    const Body& body = model.jointBody(j);
+    const bool bounded = std::isfinite(body.lower) && std::isfinite(body.upper);
+    q(j) = std::uniform_real_distribution<double>(bounded ? body.lower : -M_PI, bounded ? body.upper : M_PI)(random);
+  }
+}
+
+std::optional<std::string> neighboursAcrossShapelessBody(const RobotModel& model, int a, int b) {
   for (const auto& [child, grandparent] : {std::pair{a, b}, std::pair{b, a}}) {
     if (child == 0 || model.body(child).parent == 0) continue;
     const int middle = model.body(child).parent;
     if (model.body(middle).parent == grandparent && model.body(middle).shapes.empty())
       return "neighbours across link \"" + model.body(middle).name + "\", which has no collision shape";
   }
+  return std::nullopt;
+}
+
+std::optional<std::string> touchingByDesign(const CollisionWorld& world, const Eigen::Isometry3d& X_IB,
+                                            const CollisionPair& pair) {
+  const RobotModel& model = world.model();
+  const int a = model.frames()[*model.findFrame(pair.link)].body, b = model.frames()[*model.findFrame(pair.other)].body;
+  if (auto why = neighboursAcrossShapelessBody(model, a, b)) return why;
   std::mt19937 random(1);
   CollisionWorkspace ws(world);
   CollisionRequest request;
   request.max_pairs = std::numeric_limits<std::size_t>::max();
   CollisionResult result;
-  Eigen::VectorXd q(model.numJoints());
+  Eigen::VectorXd q;
   for (int k = 0; k < kDesignSamples; ++k) {
-    for (int j = 0; j < model.numJoints(); ++j) {
-      const Body& body = model.jointBody(j);
-      const bool bounded = std::isfinite(body.lower) && std::isfinite(body.upper);
-      q(j) = std::uniform_real_distribution<double>(bounded ? body.lower : -M_PI, bounded ? body.upper : M_PI)(random);
-    }
+    sampleConfiguration(model, random, q);
     inCollision(world, ws, X_IB, q, request, result);
     const bool hit = std::any_of(result.pairs.begin(), result.pairs.end(), [&](const CollisionPair& p) {
       return !p.obstacle && ((p.link == pair.link && p.other == pair.other) || (p.link == pair.other && p.other == pair.link));

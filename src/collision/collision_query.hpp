@@ -21,6 +21,7 @@
 #include <Eigen/Geometry>
 #include <limits>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -112,6 +113,15 @@ std::vector<ShapeHoldingPoint> shapesHoldingPoint(const CollisionWorld& world, C
 // pose X_IB at q). Names the shape ("obstacle \"box\""), or nullopt.
 std::optional<std::string> shapeAtFramePoint(const CollisionWorld& world, const Eigen::Isometry3d& X_IB,
                                              const Eigen::VectorXd& q, int frame_index, const Eigen::Vector3d& p_I);
+
+// Joint values drawn uniformly within the joint limits (continuous joints: one turn, [-pi, pi]);
+// q is resized to the model's joints.
+void sampleConfiguration(const RobotModel& model, std::mt19937& random, Eigen::VectorXd& q);
+
+// Why bodies a and b count as neighbours although neither is the other's parent: one is the
+// grandchild of the other through a body without collision shapes (a frame between two joints,
+// as MoveIt's Setup Assistant treats links without geometry); nullopt otherwise.
+std::optional<std::string> neighboursAcrossShapelessBody(const RobotModel& model, int a, int b);
 
 // Configurations drawn by touchingByDesign.
 inline constexpr int kDesignSamples = 64;

@@ -341,11 +341,14 @@ class Reader {
 // --- the sections of a mission ------------------------------------------------------------
 
 Mission::Robot parseRobot(const Reader& r, const json& j, const std::string& p) {
-  r.object(j, p, {"urdf", "reaction_wheels", "disabled_collisions", "locked_joints", "padding_m"});
+  r.object(j, p, {"urdf", "srdf", "reaction_wheels", "disabled_collisions", "locked_joints", "padding_m"});
   Mission::Robot robot;
   const json& urdf = r.require(j, p, "urdf", "the robot's URDF file, relative to the mission file");
   robot.urdf = r.string(urdf, child(p, "urdf"), "URDF file path, relative to the mission file");
   robot.urdf_path = r.existingFile(robot.urdf, child(p, "urdf"), "URDF file");
+  if (const json* v = Reader::find(j, "srdf"))
+    robot.srdf_path = r.existingFile(r.string(*v, child(p, "srdf"), "SRDF file path, relative to the mission file"),
+                                     child(p, "srdf"), "SRDF file");
   if (const json* v = Reader::find(j, "reaction_wheels"))
     robot.reaction_wheels = r.names(*v, child(p, "reaction_wheels"), "joint name", false);
   if (const json* v = Reader::find(j, "disabled_collisions")) {

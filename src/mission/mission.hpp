@@ -50,6 +50,9 @@ struct Mission {
     std::string urdf_path;  // resolved against the mission file's directory; the file exists
     std::vector<std::string> reaction_wheels;  // joint names, no repeats
     std::vector<std::pair<std::string, std::string>> disabled_collisions;  // link name pairs
+    // robot.srdf resolved against the mission file's directory (the file exists); empty when the
+    // mission names none (then an SRDF beside the URDF is used when there is one: srdf.hpp).
+    std::string srdf_path;
     JointValues locked_joints;  // held at these positions and merged into their parent as fixed
     double padding_m = 0.0;  // clearance margin between any two checked shapes, m, >= 0
   };
