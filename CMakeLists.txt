@@ -81,6 +81,16 @@ file(GLOB RNSPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.
 add_executable(rnsplan ${RNSPLAN_CLI_SOURCES})
 target_link_libraries(rnsplan PRIVATE rnsplan::core CLI11::CLI11)
 target_compile_options(rnsplan PRIVATE ${RNSPLAN_WARNINGS})
+# Data files the CLI finds beside its binary (src/cli/plan_folder.hpp, shareFile): copied into the
+# build tree at configure time (a change re-runs the copy) and installed under share/rnsplan/.
+file(GLOB RNSPLAN_SHARE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/share/rnsplan/*)
+foreach(f ${RNSPLAN_SHARE_FILES})
+  get_filename_component(name ${f} NAME)
+  configure_file(${f} ${CMAKE_BINARY_DIR}/share/rnsplan/${name} COPYONLY)
+endforeach()
+include(GNUInstallDirs)
+install(TARGETS rnsplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${RNSPLAN_SHARE_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/rnsplan)
 
 # --- tests --------------------------------------------------------------------------------
 if(RNSPLAN_BUILD_TESTS)

@@ -27,5 +27,6 @@ void setupCheck(CLI::App& app, int& exit_code);
 void setupSimulate(CLI::App& app, int& exit_code);
 void setupRegress(CLI::App& app, int& exit_code);
 void setupCollisions(CLI::App& app, int& exit_code);
+void setupPlot(CLI::App& app, int& exit_code);
 
 }  // namespace rnsplan::cli

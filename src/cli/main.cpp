@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   setupSimulate(app, exit_code);
   setupRegress(app, exit_code);
   setupCollisions(app, exit_code);
+  setupPlot(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,11 +2,11 @@
 // check of a trajectory (planners/trajectory_simulation.hpp), printed as a report.
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/plan_folder.hpp"
 #include "mission/mission.hpp"
 #include "model/errors.hpp"
 #include "model/limits.hpp"
@@ -104,13 +104,7 @@ int runSimulate(const SimulateOptions& opt) {
   Mission mission = parseMissionFile(opt.mission);
   const MissionScene scene = loadMissionScene(mission);
   wrapContinuousJointGoals(mission, *scene.model);  // as plan does (its notes are plan's to show)
-  TrajectoryFile file = readTrajectoryCsv(opt.trajectory, scene.model->jointNames());
-  const std::filesystem::path spans_path = std::filesystem::path(opt.trajectory).parent_path() / "trajectory.json";
-  if (std::filesystem::exists(spans_path)) {
-    const std::vector<TaskSpan> spans = readTaskSpans(spans_path.string());
-    checkTaskSpans(mission, file.trajectory, spans, spans_path.string());
-    file.trajectory.tasks = spans;
-  }
+  const TrajectoryFile file = readTrajectoryWithSpans(mission, *scene.model, opt.trajectory);
   if (opt.step > 0.0 && opt.servo * opt.step > 1.0)
     throw InputError("--servo", "", shortNumber(opt.servo) + " rad/s at --step " + shortNumber(opt.step) +
                                         " s: w h = " + shortNumber(opt.servo * opt.step) +
