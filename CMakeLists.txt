@@ -81,6 +81,9 @@ file(GLOB RNSPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.
 add_executable(rnsplan ${RNSPLAN_CLI_SOURCES})
 target_link_libraries(rnsplan PRIVATE rnsplan::core CLI11::CLI11)
 target_compile_options(rnsplan PRIVATE ${RNSPLAN_WARNINGS})
+# three.js for `rnsplan replay` (Debian libjs-three), read when a page is written.
+set(RNSPLAN_THREE_DIR /usr/share/javascript/three CACHE PATH "three.js (three.min.js, examples/js/controls/)")
+target_compile_definitions(rnsplan PRIVATE RNSPLAN_THREE_DIR="${RNSPLAN_THREE_DIR}")
 # Data files the CLI finds beside its binary (src/cli/plan_folder.hpp, shareFile): copied into the
 # build tree at configure time (a change re-runs the copy) and installed under share/rnsplan/.
 file(GLOB RNSPLAN_SHARE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/share/rnsplan/*)

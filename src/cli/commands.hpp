@@ -28,5 +28,6 @@ void setupSimulate(CLI::App& app, int& exit_code);
 void setupRegress(CLI::App& app, int& exit_code);
 void setupCollisions(CLI::App& app, int& exit_code);
 void setupPlot(CLI::App& app, int& exit_code);
+void setupReplay(CLI::App& app, int& exit_code);
 
 }  // namespace rnsplan::cli

@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   setupRegress(app, exit_code);
   setupCollisions(app, exit_code);
   setupPlot(app, exit_code);
+  setupReplay(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,118 @@
+// `rnsplan replay` (issue 15, item 2): the page is the template of share/rnsplan/replay.html with
+// three.js and the plan's data filled in, and nothing else (the template has no element or call
+// that loads a resource); headless Chromium (Debian chromium), with every network route closed,
+// renders it at two times of the docs/first-plan plan, and the moving robot is drawn in both
+// screenshots and is elsewhere in the second (its pixels counted by tests/tools/robot_pixels.py).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli_run.hpp"
+
+namespace rnsplan {
+namespace {
+
+using test::runCli;
+using test::TempDir;
+namespace fs = std::filesystem;
+
+const std::string kMission = RNSPLAN_SOURCE_DIR "/docs/first-plan/arm3-reach.json";
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string run(const std::string& command) {
+  std::string out;
+  if (std::FILE* p = ::popen(command.c_str(), "r")) {
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, p)) > 0;) out.append(buffer, n);
+    ::pclose(p);
+  }
+  return out;
+}
+
+class ReplayPage : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir("replay");
+    out_ = (dir_->path() / "plan").string();
+    const auto plan = runCli("plan " + kMission + " -o " + out_ + " -q");
+    ASSERT_EQ(plan.exit_code, 0) << plan.output();
+    const auto replay = runCli("replay " + kMission + " " + out_);
+    ASSERT_EQ(replay.exit_code, 0) << replay.output();
+    EXPECT_NE(replay.out.find("replay       " + out_ + "/replay.html"), std::string::npos) << replay.out;
+  }
+  static void TearDownTestSuite() { delete dir_; }
+  static TempDir* dir_;
+  static std::string out_;
+};
+TempDir* ReplayPage::dir_ = nullptr;
+std::string ReplayPage::out_;
+
+TEST_F(ReplayPage, IsTheTemplateWithThreeJsAndThePlanDataOnly) {
+  const std::string page = slurp(fs::path(out_) / "replay.html");
+  const std::string templ = slurp(RNSPLAN_SOURCE_DIR "/share/rnsplan/replay.html");
+  // The template loads nothing: no element with a source, no style URL, no fetching call.
+  for (const char* loader : {"src=", "href=", "url(", "fetch(", "XMLHttpRequest", "import", "Worker(", "<link", "<img",
+                             "<iframe", "http:", "https:"})
+    EXPECT_EQ(templ.find(loader), std::string::npos) << loader;
+  const std::string markers[] = {"/*RNSPLAN_THREE_JS*/", "/*RNSPLAN_ORBIT_CONTROLS_JS*/", "/*RNSPLAN_PLAN_JSON*/"};
+  std::vector<std::string> pieces;
+  std::size_t from = 0;
+  for (const std::string& m : markers) {
+    const std::size_t at = templ.find(m, from);
+    ASSERT_NE(at, std::string::npos) << m;
+    pieces.push_back(templ.substr(from, at - from));
+    from = at + m.size();
+  }
+  pieces.push_back(templ.substr(from));
+  const std::string three = slurp("/usr/share/javascript/three/three.min.js");
+  const std::string orbit = slurp("/usr/share/javascript/three/examples/js/controls/OrbitControls.js");
+  const std::string head = pieces[0] + three + pieces[1] + orbit + pieces[2];
+  ASSERT_EQ(page.substr(0, head.size()), head);
+  ASSERT_GE(page.size(), head.size() + pieces[3].size());
+  ASSERT_EQ(page.substr(page.size() - pieces[3].size()), pieces[3]);
+  const nlohmann::json data =
+      nlohmann::json::parse(page.substr(head.size(), page.size() - head.size() - pieces[3].size()));
+  EXPECT_EQ(data["mission"], "arm3-reach");
+  EXPECT_EQ(data["t"].size(), data["poses"].size());
+  EXPECT_EQ(data["t"].size(), data["attitude_error"].size());
+  EXPECT_EQ(data["poses"][0].size(), 7u * data["bodies"].get<std::size_t>());
+}
+
+TEST_F(ReplayPage, HeadlessChromiumDrawsTheRobotMovingWithTheNetworkClosed) {
+  const std::string url = "file://" + fs::absolute(fs::path(out_) / "replay.html").string();
+  std::map<std::string, std::string> shots;
+  for (const char* t : {"0.5", "5.5"}) {
+    const std::string png = (dir_->path() / (std::string("t") + t + ".png")).string();
+    // No sandbox (CI runs as root); software WebGL; no route to any host.
+    const std::string command = "chromium --headless --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader "
+                                "--hide-scrollbars --window-size=800,600 --disable-background-networking "
+                                "--proxy-server=127.0.0.1:9 --host-resolver-rules='MAP * ~NOTFOUND' --user-data-dir=" +
+                                (dir_->path() / "profile").string() + " --screenshot=" + png + " '" + url +
+                                "?t=" + t + "' 2>&1";
+    const std::string log = run(command);
+    ASSERT_TRUE(fs::exists(png)) << command << "\n" << log;
+    shots[t] = png;
+  }
+  const std::string counts = run("/usr/bin/python3 " RNSPLAN_SOURCE_DIR "/tests/tools/robot_pixels.py " + shots["0.5"] +
+                                 " " + shots["5.5"]);
+  int a = -1, b = -1, moved = -1;
+  ASSERT_EQ(std::sscanf(counts.c_str(), "a %d\nb %d\nmoved %d", &a, &b, &moved), 3) << counts;
+  // The arm (a 3-link arm of 5 cm cylinders and 10 cm boxes, ~2 m from the camera) covers
+  // thousands of pixels of 800 x 600; the reach moves it by ~0.75 m at the tool.
+  EXPECT_GT(a, 500) << counts;
+  EXPECT_GT(b, 500) << counts;
+  EXPECT_GT(moved, 300) << counts;
+}
+
+}  // namespace
+}  // namespace rnsplan
