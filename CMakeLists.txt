@@ -48,6 +48,7 @@ find_package(fcl REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)  # Debian libtinygltf-dev (its shared library): replay.glb
 # TinyXML, urdfdom's XML parser (libtinyxml-dev comes with liburdfdom-dev): line numbers of XML errors.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TinyXML REQUIRED IMPORTED_TARGET tinyxml)
@@ -79,7 +80,7 @@ target_compile_definitions(rnsplan_core PUBLIC RNSPLAN_VERSION="${PROJECT_VERSIO
 # --- command-line tool --------------------------------------------------------------------
 file(GLOB RNSPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(rnsplan ${RNSPLAN_CLI_SOURCES})
-target_link_libraries(rnsplan PRIVATE rnsplan::core CLI11::CLI11)
+target_link_libraries(rnsplan PRIVATE rnsplan::core CLI11::CLI11 TinyGLTF::TinyGLTF)
 target_compile_options(rnsplan PRIVATE ${RNSPLAN_WARNINGS})
 # three.js for `rnsplan replay` (Debian libjs-three), read when a page is written.
 set(RNSPLAN_THREE_DIR /usr/share/javascript/three CACHE PATH "three.js (three.min.js, examples/js/controls/)")
@@ -105,7 +106,7 @@ if(RNSPLAN_BUILD_TESTS)
                                                    ${PROJECT_SOURCE_DIR}/tests/hostile/*.cpp)
   add_executable(rnsplan_tests ${RNSPLAN_TEST_SOURCES})
   target_include_directories(rnsplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_link_libraries(rnsplan_tests PRIVATE rnsplan::core GTest::gtest GTest::gtest_main)
+  target_link_libraries(rnsplan_tests PRIVATE rnsplan::core GTest::gtest GTest::gtest_main TinyGLTF::TinyGLTF)
   target_compile_options(rnsplan_tests PRIVATE ${RNSPLAN_WARNINGS})
   target_compile_definitions(rnsplan_tests PRIVATE
     RNSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RNSPLAN_CLI="$<TARGET_FILE:rnsplan>")

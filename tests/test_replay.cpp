@@ -11,7 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include <tiny_gltf.h>
+
 #include "cli_run.hpp"
+#include "trajectory/csv_reader.hpp"
 
 namespace rnsplan {
 namespace {
@@ -112,6 +115,51 @@ TEST_F(ReplayPage, HeadlessChromiumDrawsTheRobotMovingWithTheNetworkClosed) {
   EXPECT_GT(a, 500) << counts;
   EXPECT_GT(b, 500) << counts;
   EXPECT_GT(moved, 300) << counts;
+}
+
+// replay.glb read back by TinyGLTF: a node per body with a translation and a rotation channel at
+// the frame times, and the base node's translations are the base positions of trajectory.csv at
+// those times (the CSV's prediction, against the scene's base placed from the fixed CoM).
+TEST_F(ReplayPage, GltfHoldsTheAnimatedBodiesAndTheBaseFollowsTheCsv) {
+  const std::string glb = slurp(fs::path(out_) / "replay.glb");
+  ASSERT_EQ(glb.substr(0, 4), "glTF");
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  std::string error, warning;
+  ASSERT_TRUE(loader.LoadBinaryFromMemory(&model, &error, &warning, reinterpret_cast<const unsigned char*>(glb.data()),
+                                          static_cast<unsigned int>(glb.size())))
+      << error;
+  EXPECT_EQ(model.asset.version, "2.0");
+  ASSERT_EQ(model.animations.size(), 1u);
+  const tinygltf::Animation& animation = model.animations[0];
+  // arm3: the base, three wheel rotors, three arm links.
+  const std::size_t bodies = 7;
+  ASSERT_EQ(animation.channels.size(), 2 * bodies);
+  std::size_t meshes = 0;
+  for (const tinygltf::Node& n : model.nodes) meshes += n.mesh >= 0;
+  EXPECT_GE(meshes, 4u);  // base, l1, l2, l3 (and the crate)
+  const auto floats = [&](int accessor) {
+    const tinygltf::Accessor& a = model.accessors[accessor];
+    const tinygltf::BufferView& v = model.bufferViews[a.bufferView];
+    const float* p = reinterpret_cast<const float*>(model.buffers[v.buffer].data.data() + v.byteOffset + a.byteOffset);
+    return std::vector<float>(p, p + a.count * (a.type == TINYGLTF_TYPE_SCALAR ? 1 : a.type == TINYGLTF_TYPE_VEC3 ? 3 : 4));
+  };
+  const tinygltf::AnimationChannel& base = animation.channels[0];
+  ASSERT_EQ(base.target_node, 0);
+  ASSERT_EQ(base.target_path, "translation");
+  const std::vector<float> t = floats(animation.samplers[base.sampler].input);
+  const std::vector<float> xyz = floats(animation.samplers[base.sampler].output);
+  ASSERT_EQ(xyz.size(), 3 * t.size());
+  const Trajectory csv = readTrajectoryCsv(out_ + "/trajectory.csv", {"j1", "j2", "j3", "rw1", "rw2", "rw3"}).trajectory;
+  std::size_t matched = 0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    for (const TrajectorySample& s : csv.samples)
+      if (std::abs(s.t - t[k]) < 1e-4) {
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(xyz[3 * k + i], s.p_IB(i), 1e-5) << "t = " << s.t;
+        ++matched;
+        break;
+      }
+  EXPECT_EQ(matched, t.size());
 }
 
 }  // namespace

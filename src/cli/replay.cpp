@@ -1,4 +1,5 @@
-// `rnsplan replay MISSION.json [DIR]`: DIR/replay.html, a self-contained page that replays a plan
+// `rnsplan replay MISSION.json [DIR]`: DIR/replay.html (and DIR/replay.glb, the same animated
+// scene as glTF 2.0: replay_scene.hpp), a self-contained page that replays a plan
 // in 3-D: the robot's collision shapes (boxes, spheres, cylinders, STL meshes) on their bodies,
 // the obstacles, the base moving as the samples have it, play/pause, a time slider and the base
 // attitude error at the current time. three.js and its OrbitControls (Debian libjs-three,
@@ -11,9 +12,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/plan_folder.hpp"
-#include "collision/collision_query.hpp"
-#include "collision/stl_mesh.hpp"
-#include "dynamics/kinematics.hpp"
+#include "cli/replay_scene.hpp"
 #include "model/errors.hpp"
 #include "model/input_file.hpp"
 #include "trajectory/output_folder.hpp"
@@ -26,9 +25,6 @@ using json = nlohmann::json;
 
 // Frames in the page: smooth at the player's interpolation, a page of a few MB at most.
 constexpr std::size_t kReplayFrames = 600;
-constexpr const char* kBaseColour = "#8da2bb";   // base and the wheels inside it
-constexpr const char* kArmColour = "#ff8c1a";    // every other body: what moves
-constexpr const char* kObstacleColour = "#b4b4b4";
 
 struct ReplayOptions {
   std::string mission;
@@ -42,84 +38,58 @@ double short6(double v) {
   return std::strtod(text, nullptr);
 }
 
-void putPose(json& shape, const Eigen::Isometry3d& X) {
+// x, y, z, qw, qx, qy, qz of a pose, appended to out.
+void putPose(json& out, const Eigen::Isometry3d& X) {
   const Eigen::Quaterniond q(X.linear());
-  shape["xyz"] = {short6(X.translation().x()), short6(X.translation().y()), short6(X.translation().z())};
-  shape["wxyz"] = {short6(q.w()), short6(q.x()), short6(q.y()), short6(q.z())};
+  for (double v : {X.translation().x(), X.translation().y(), X.translation().z(), q.w(), q.x(), q.y(), q.z()})
+    out.push_back(short6(v));
 }
 
-json shapeJson(CollisionShape::Kind kind, const Eigen::Vector3d& box, double radius, double length,
-               const std::string& mesh_path, const Eigen::Vector3d& scale) {
-  json s;
-  switch (kind) {
-    case CollisionShape::Kind::Box:
-      s = {{"kind", "box"}, {"size", {box.x(), box.y(), box.z()}}};
-      break;
-    case CollisionShape::Kind::Sphere:
-      s = {{"kind", "sphere"}, {"radius", radius}};
-      break;
-    case CollisionShape::Kind::Cylinder:
-      s = {{"kind", "cylinder"}, {"radius", radius}, {"length", length}};
-      break;
-    case CollisionShape::Kind::Mesh: {
-      json v = json::array();
-      for (const Eigen::Vector3d& p : readStl(mesh_path).vertices)
-        for (int i = 0; i < 3; ++i) v.push_back(short6(p(i) * scale(i)));
-      s = {{"kind", "mesh"}, {"vertices", v}};
-      break;
-    }
-  }
-  return s;
-}
-
-json replayData(const PlanFolder& plan) {
-  const RobotModel& model = *plan.scene.model;
-  const Trajectory& tr = plan.file.trajectory;
+// The page's data (the format its script documents).
+json pageData(const ReplayScene& scene) {
   json data;
-  data["mission"] = plan.mission.name;
-  data["tolerance"] = plan.mission.reaction.attitude_tolerance_rad;
-  data["bodies"] = model.numBodies();
-  json shapes = json::array();
-  for (int b = 0; b < model.numBodies(); ++b) {
-    const bool wheel = b > 0 && std::find(plan.scene.wheels.begin(), plan.scene.wheels.end(), b - 1) != plan.scene.wheels.end();
-    for (const CollisionShape& c : model.body(b).shapes) {
-      json s = shapeJson(c.kind, c.box_size, c.radius, c.length, c.mesh_path, c.mesh_scale);
-      s["body"] = b;
-      s["color"] = b == 0 || wheel ? kBaseColour : kArmColour;
-      putPose(s, c.X_BG);
-      shapes.push_back(std::move(s));
+  data["mission"] = scene.mission;
+  data["tolerance"] = scene.tolerance;
+  data["bodies"] = scene.bodies;
+  data["shapes"] = json::array();
+  for (const ReplayShape& shape : scene.shapes) {
+    json s;
+    switch (shape.kind) {
+      case CollisionShape::Kind::Box:
+        s = {{"kind", "box"}, {"size", {shape.box_size.x(), shape.box_size.y(), shape.box_size.z()}}};
+        break;
+      case CollisionShape::Kind::Sphere:
+        s = {{"kind", "sphere"}, {"radius", shape.radius}};
+        break;
+      case CollisionShape::Kind::Cylinder:
+        s = {{"kind", "cylinder"}, {"radius", shape.radius}, {"length", shape.length}};
+        break;
+      case CollisionShape::Kind::Mesh: {
+        json v = json::array();
+        for (const Eigen::Vector3d& p : shape.mesh_vertices)
+          for (int i = 0; i < 3; ++i) v.push_back(short6(p(i)));
+        s = {{"kind", "mesh"}, {"vertices", v}};
+        break;
+      }
     }
+    s["body"] = shape.body;
+    s["color"] = hexColour(shape.colour);
+    json pose = json::array();
+    putPose(pose, shape.X);
+    s["xyz"] = {pose[0], pose[1], pose[2]};
+    s["wxyz"] = {pose[3], pose[4], pose[5], pose[6]};
+    data["shapes"].push_back(std::move(s));
   }
-  for (const Obstacle& o : plan.scene.world->obstacles()) {
-    json s = shapeJson(o.kind, o.box_size, o.radius, o.length, o.mesh_path, o.mesh_scale);
-    s["body"] = -1;
-    s["color"] = kObstacleColour;
-    putPose(s, o.X_IO);
-    shapes.push_back(std::move(s));
+  data["t"] = scene.t;
+  data["attitude_error"] = scene.attitude_error;
+  data["poses"] = json::array();
+  for (const auto& frame : scene.poses) {
+    json f = json::array();
+    for (const Eigen::Isometry3d& X : frame) putPose(f, X);
+    data["poses"].push_back(std::move(f));
   }
-  data["shapes"] = shapes;
-  json t = json::array(), attitude = json::array(), poses = json::array();
-  Workspace ws(model);
-  for (std::size_t i : drawnSamples(tr.samples.size(), kReplayFrames)) {
-    const TrajectorySample& sample = tr.samples[i];
-    const Eigen::Isometry3d X_IB =
-        freeFloatingBasePose(model, ws, FreeFloatingBase{sample.q_IB.toRotationMatrix(), plan.scene.r_IG}, sample.q);
-    json frame = json::array();
-    for (int b = 0; b < model.numBodies(); ++b) {
-      const Eigen::Isometry3d X = X_IB * bodyPoseInBase(ws, b);
-      const Eigen::Quaterniond q(X.linear());
-      for (double v : {X.translation().x(), X.translation().y(), X.translation().z(), q.w(), q.x(), q.y(), q.z()})
-        frame.push_back(short6(v));
-    }
-    t.push_back(sample.t);
-    attitude.push_back(attitudeError(plan, sample));
-    poses.push_back(std::move(frame));
-  }
-  data["t"] = t;
-  data["attitude_error"] = attitude;
-  data["poses"] = poses;
   data["tasks"] = json::array();
-  for (const TaskSpan& span : tr.tasks) data["tasks"].push_back({{"name", span.name}, {"start", span.start}, {"end", span.end}});
+  for (const TaskSpan& span : scene.tasks) data["tasks"].push_back({{"name", span.name}, {"start", span.start}, {"end", span.end}});
   return data;
 }
 
@@ -143,18 +113,23 @@ int runReplay(const ReplayOptions& opt) {
   const std::string template_path = shareFile("replay.html");
   std::string page = readInputFile(template_path, "replay page template");
   const std::string three = threeFile("three.min.js"), orbit = threeFile("examples/js/controls/OrbitControls.js");
-  OutputFolder out(plan.dir, {"replay.html"}, {opt.mission});
-  std::string plan_json = replayData(plan).dump();
+  OutputFolder out(plan.dir, {"replay.html", "replay.glb"}, {opt.mission});
+  const ReplayScene scene = replayScene(plan, kReplayFrames);
+  std::string plan_json = pageData(scene).dump();
   // Inside <script>, "</" would end the element: JSON allows "<\/" for it.
   for (std::size_t at = 0; (at = plan_json.find("</", at)) != std::string::npos; at += 3) plan_json.replace(at, 2, "<\\/");
   fill(page, "/*RNSPLAN_THREE_JS*/", three, template_path);
   fill(page, "/*RNSPLAN_ORBIT_CONTROLS_JS*/", orbit, template_path);
   fill(page, "/*RNSPLAN_PLAN_JSON*/", plan_json, template_path);
+  const std::string glb = sceneGlb(scene);
   out.write("replay.html", page);
+  out.write("replay.glb", glb);
   out.commit();
   const std::string path = (fs::path(plan.dir) / "replay.html").string();
   std::printf("replay       %s (%.1f MB; open it in a browser, offline: %s)\n", path.c_str(), page.size() / 1048576.0,
               ("file://" + fs::absolute(path).lexically_normal().string()).c_str());
+  std::printf("glTF         %s/replay.glb (%.1f MB; glTF 2.0 binary with the animation, z up: Blender, other viewers)\n",
+              plan.dir.c_str(), glb.size() / 1048576.0);
   return kExitOk;
 }
 
@@ -169,7 +144,8 @@ void setupReplay(CLI::App& app, int& exit_code) {
       "(grey), the base moving with the samples, play/pause, a time slider and the base attitude\n"
       "error at the current time; drag to orbit, scroll to zoom. three.js (Debian libjs-three) and\n"
       "the plan's data are inside the page, which loads nothing. URL parameters: ?t=SECONDS opens\n"
-      "paused at that time, ?speed=X plays X times real time.\n"
+      "paused at that time, ?speed=X plays X times real time. Also DIR/replay.glb: the same animated\n"
+      "scene as glTF 2.0 binary for Blender and other viewers (z up, as rnsplan's frames).\n"
       "Exit: 0 written; 2 invalid input (no plan in DIR); 4 three.js missing or DIR not writable.");
   sub->add_option("mission", opt->mission, "mission file the plan was made for (JSON, format 1)")->required();
   sub->add_option("dir", opt->dir, "the plan's output folder (default out/<mission name>/, as plan writes)");
