@@ -5,12 +5,12 @@ _rnsplan() {
   prev=${COMP_WORDS[COMP_CWORD-1]}
   cmd=${COMP_WORDS[1]}
   if [[ $COMP_CWORD -eq 1 ]]; then
-    COMPREPLY=($(compgen -W "plan check inspect simulate regress --help --version" -- "$cur"))
+    COMPREPLY=($(compgen -W "plan check inspect simulate regress collisions plot replay --help --version" -- "$cur"))
     return
   fi
   case $prev in
     -o|--output|--junit|--bench-json) COMPREPLY=($(compgen -f -- "$cur")); return ;;
-    --seed|--time-limit|--dt|-j|--bench|--q|--step) return ;;
+    --seed|--time-limit|--dt|-j|--bench|--q|--step|--samples|--always-fraction|--never-margin) return ;;
   esac
   local opts
   case $cmd in
@@ -19,11 +19,15 @@ _rnsplan() {
     inspect) opts="--q --frames --json --strict --help" ;;
     simulate) opts="--json --step --help" ;;
     regress) opts="-j --junit --bench --bench-json -o --help" ;;
+    collisions) opts="-o --output --samples --always-fraction --never-margin --seed --help" ;;
+    plot|replay) opts="--help" ;;
   esac
   if [[ $cur == -* ]]; then
     COMPREPLY=($(compgen -W "$opts" -- "$cur"))
-  elif [[ $cmd == inspect ]]; then
+  elif [[ $cmd == inspect || $cmd == collisions ]]; then
     COMPREPLY=($(compgen -f -X '!*.@(urdf|json)' -- "$cur") $(compgen -d -- "$cur"))
+  elif [[ ($cmd == plot || $cmd == replay) && $COMP_CWORD -ge 3 ]]; then
+    COMPREPLY=($(compgen -d -- "$cur"))
   elif [[ $cmd == simulate && $COMP_CWORD -ge 3 ]]; then
     COMPREPLY=($(compgen -f -X '!*.csv' -- "$cur") $(compgen -d -- "$cur"))
   else

@@ -84,7 +84,7 @@ def attitude_figure(data, out_dir):
     ax.set_xlabel("time [s]")
     ax.set_ylabel("base attitude error [rad]")
     ax.set_title(f"{data['mission']}: base attitude error from the start attitude", fontsize=10)
-    ax.legend(fontsize=8, loc="best")
+    ax.legend(fontsize=8, loc="center right")  # between the tolerance and the RNS error: free
     mark_tasks(ax, data, label_top=True)
     save(fig, out_dir, "attitude")
 
