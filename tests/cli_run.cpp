@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 namespace rnsplan::test {
 namespace {
@@ -66,6 +67,13 @@ CliRun BackgroundCli::wait() {
 }
 
 CliRun runCli(const std::string& args) { return BackgroundCli(args).wait(); }
+
+std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 std::string firstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
 

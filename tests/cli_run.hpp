@@ -40,6 +40,9 @@ class BackgroundCli {
   std::FILE* err_ = nullptr;
 };
 
+// The bytes of the file at path ("" when it cannot be read).
+std::string readFile(const std::filesystem::path& path);
+
 // The first line of `text`, without its newline.
 std::string firstLine(const std::string& text);
 

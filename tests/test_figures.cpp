@@ -20,13 +20,6 @@ namespace fs = std::filesystem;
 
 const std::string kMission = RNSPLAN_SOURCE_DIR "/docs/first-plan/arm3-reach.json";
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(PlotCli, EveryFigureIsWrittenAsPngAndSvgAndNamesItsAxes) {
   TempDir dir("plot");
   const std::string out = (dir.path() / "plan").string();
@@ -40,10 +33,10 @@ TEST(PlotCli, EveryFigureIsWrittenAsPngAndSvgAndNamesItsAxes) {
       {"wheels", {"time [s]", "wheel speed [rad/s]", "wheel momentum [N m s]", "wheel torque [N m]", "rw1"}},
       {"clearance", {"time [s]", "clearance [m]", "robot.padding_m"}}};
   for (const auto& [figure, labels] : axes) {
-    const std::string png = slurp(fs::path(out) / "figures" / (figure + ".png"));
+    const std::string png = test::readFile(fs::path(out) / "figures" / (figure + ".png"));
     EXPECT_GT(png.size(), 10000u) << figure;
     EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << figure;
-    const std::string svg = slurp(fs::path(out) / "figures" / (figure + ".svg"));
+    const std::string svg = test::readFile(fs::path(out) / "figures" / (figure + ".svg"));
     EXPECT_NE(svg.find("<svg"), std::string::npos) << figure;
     for (const std::string& label : labels) EXPECT_NE(svg.find(">" + label + "<"), std::string::npos) << figure << ": " << label;
   }

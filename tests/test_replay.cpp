@@ -25,13 +25,6 @@ namespace fs = std::filesystem;
 
 const std::string kMission = RNSPLAN_SOURCE_DIR "/docs/first-plan/arm3-reach.json";
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string run(const std::string& command) {
   std::string out;
   if (std::FILE* p = ::popen(command.c_str(), "r")) {
@@ -61,8 +54,8 @@ TempDir* ReplayPage::dir_ = nullptr;
 std::string ReplayPage::out_;
 
 TEST_F(ReplayPage, IsTheTemplateWithThreeJsAndThePlanDataOnly) {
-  const std::string page = slurp(fs::path(out_) / "replay.html");
-  const std::string templ = slurp(RNSPLAN_SOURCE_DIR "/share/rnsplan/replay.html");
+  const std::string page = test::readFile(fs::path(out_) / "replay.html");
+  const std::string templ = test::readFile(RNSPLAN_SOURCE_DIR "/share/rnsplan/replay.html");
   // The template loads nothing: no element with a source, no style URL, no fetching call.
   for (const char* loader : {"src=", "href=", "url(", "fetch(", "XMLHttpRequest", "import", "Worker(", "<link", "<img",
                              "<iframe", "http:", "https:"})
@@ -77,8 +70,8 @@ TEST_F(ReplayPage, IsTheTemplateWithThreeJsAndThePlanDataOnly) {
     from = at + m.size();
   }
   pieces.push_back(templ.substr(from));
-  const std::string three = slurp("/usr/share/javascript/three/three.min.js");
-  const std::string orbit = slurp("/usr/share/javascript/three/examples/js/controls/OrbitControls.js");
+  const std::string three = test::readFile("/usr/share/javascript/three/three.min.js");
+  const std::string orbit = test::readFile("/usr/share/javascript/three/examples/js/controls/OrbitControls.js");
   const std::string head = pieces[0] + three + pieces[1] + orbit + pieces[2];
   ASSERT_EQ(page.substr(0, head.size()), head);
   ASSERT_GE(page.size(), head.size() + pieces[3].size());
@@ -121,7 +114,7 @@ TEST_F(ReplayPage, HeadlessChromiumDrawsTheRobotMovingWithTheNetworkClosed) {
 // the frame times, and the base node's translations are the base positions of trajectory.csv at
 // those times (the CSV's prediction, against the scene's base placed from the fixed CoM).
 TEST_F(ReplayPage, GltfHoldsTheAnimatedBodiesAndTheBaseFollowsTheCsv) {
-  const std::string glb = slurp(fs::path(out_) / "replay.glb");
+  const std::string glb = test::readFile(fs::path(out_) / "replay.glb");
   ASSERT_EQ(glb.substr(0, 4), "glTF");
   tinygltf::Model model;
   tinygltf::TinyGLTF loader;

@@ -27,13 +27,6 @@ using test::TempDir;
 
 const std::string kSphere7 = RNSPLAN_SOURCE_DIR "/robots/sphere7/sphere7.urdf";
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string inputError(const std::function<void()>& f) {
   try {
     f();
@@ -168,7 +161,7 @@ TEST(CollisionsCli, OverlappingSpheresAreRefusedThenTheWrittenSrdfLetsTheMission
   const Srdf read = readSrdf(srdf);
   EXPECT_EQ(read.robot_name, "sphere7");
   // Without -o the same SRDF goes to stdout (same seed, same samples).
-  EXPECT_EQ(runCli("collisions " + urdf + " --samples 1000").out, slurp(srdf));
+  EXPECT_EQ(runCli("collisions " + urdf + " --samples 1000").out, test::readFile(srdf));
 
   const auto accepted = runCli("check " + mission);
   ASSERT_EQ(accepted.exit_code, 0) << accepted.output();
