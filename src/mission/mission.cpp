@@ -592,15 +592,6 @@ class PointerTracker {
   std::vector<Level> levels_;
 };
 
-// "line L, column C" of the character at 1-based byte offset `byte` (nlohmann's parse_error).
-std::string lineColumn(const std::string& text, std::size_t byte) {
-  const std::size_t at = std::min(byte == 0 ? 0 : byte - 1, text.size());
-  const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + at, '\n'));
-  const std::size_t line_start = at == 0 ? 0 : text.rfind('\n', at - 1);
-  const std::size_t column = line_start == std::string::npos || at == 0 ? at + 1 : at - line_start;
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
-
 // nlohmann's reason without its "[json.exception.*] " and "parse error at line L, column C: "
 // prefixes, on one line.
 std::string parseReason(const json::exception& e) {

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -68,6 +69,42 @@ std::string readInputFile(const std::string& path, const std::string& what) {
       fail(path, "the " + what + " grew beyond " + mib(kMaxInputFileBytes) + " while it was read");
   }
   return text;
+}
+
+std::string lineColumn(const std::string& text, std::size_t byte) {
+  const std::size_t at = std::min(byte == 0 ? 0 : byte - 1, text.size());
+  const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + at, '\n'));
+  const std::size_t line_start = at == 0 ? 0 : text.rfind('\n', at - 1);
+  const std::size_t column = line_start == std::string::npos || at == 0 ? at + 1 : at - line_start;
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+void checkXmlNesting(const std::string& xml, const std::string& source) {
+  const auto skipPast = [&](std::size_t from, const char* end) {
+    const std::size_t at = xml.find(end, from);
+    return at == std::string::npos ? xml.size() : at + std::strlen(end);
+  };
+  int depth = 0;
+  for (std::size_t i = xml.find('<'); i < xml.size(); i = xml.find('<', i)) {
+    if (xml.compare(i, 4, "<!--") == 0) {
+      i = skipPast(i + 4, "-->");
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      i = skipPast(i + 9, "]]>");
+    } else if (xml.compare(i, 2, "<?") == 0 || xml.compare(i, 2, "<!") == 0) {
+      i = skipPast(i + 2, ">");
+    } else if (xml.compare(i, 2, "</") == 0) {
+      --depth;  // unbalanced tags are the parser's to report
+      i = skipPast(i + 2, ">");
+    } else {
+      const std::size_t start = i;
+      char quote = 0;
+      for (++i; i < xml.size() && (quote || xml[i] != '>'); ++i)
+        if (quote ? xml[i] == quote : xml[i] == '"' || xml[i] == '\'') quote = quote ? 0 : xml[i];
+      if (i < xml.size() && xml[i - 1] != '/' && ++depth > kMaxXmlDepth)
+        throw InputError(source, lineColumn(xml, start + 1),
+                         "elements nested deeper than " + std::to_string(kMaxXmlDepth) + " levels (a URDF needs 5, an SRDF 3)");
+    }
+  }
 }
 
 }  // namespace rnsplan

@@ -19,4 +19,16 @@ constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{64} << 20;
 // (permission denied, an I/O error).
 std::string readInputFile(const std::string& path, const std::string& what);
 
+// "line L, column C" of the 1-based byte offset `byte` in text (0: the start), for messages.
+std::string lineColumn(const std::string& text, std::size_t byte);
+
+// Elements nested deeper than this are refused before an XML parser sees them: TinyXML parses
+// recursively, and some 100 000 levels overflow its stack. A URDF needs 5, an SRDF 3.
+inline constexpr int kMaxXmlDepth = 64;
+
+// Throws InputError(source, "line L, column C", ...) when an element of the XML text opens more
+// than kMaxXmlDepth levels deep. Counts start and end tags (skipping comments, CDATA,
+// declarations and quoted attribute values); what is malformed otherwise is the parser's to report.
+void checkXmlNesting(const std::string& xml, const std::string& source);
+
 }  // namespace rnsplan

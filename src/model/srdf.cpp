@@ -31,6 +31,7 @@ std::pair<std::string, std::string> entryLinks(const TiXmlElement* e, const std:
 }  // namespace
 
 Srdf parseSrdf(const std::string& xml, const std::string& source) {
+  checkXmlNesting(xml, source);
   TiXmlDocument document;
   document.Parse(xml.c_str());
   if (document.Error())

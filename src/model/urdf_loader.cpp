@@ -86,8 +86,10 @@ class ParsedUrdf {
 // Before urdfdom sees the text: well-formed XML (else "line L, column C" of the first syntax
 // error: urdfdom does not say where, TinyXML, the parser it uses, does), a <robot> root (a JSON
 // file or /etc/passwd is "not a URDF", not urdfdom's "Error document empty"), and at most
-// kMaxLinks links, counted before any tree walk recurses over them.
+// kMaxLinks links, counted before any tree walk recurses over them; before all, at most
+// kMaxXmlDepth levels of elements (TinyXML's recursion).
 void checkUrdfDocument(const std::string& xml, const std::string& source) {
+  checkXmlNesting(xml, source);
   TiXmlDocument document;
   document.Parse(xml.c_str());
   if (document.Error()) {

@@ -24,6 +24,7 @@
 #include "mission/mission.hpp"
 #include "model/errors.hpp"
 #include "model/input_file.hpp"
+#include "model/srdf.hpp"
 #include "model/urdf_loader.hpp"
 #include "trajectory/csv_reader.hpp"
 
@@ -342,6 +343,25 @@ TEST_F(Hostile, DeeplyNestedMissionIsRefusedBeforeParsing) {
   EXPECT_NE(suite.output().find("invalid: "), std::string::npos) << suite.output();
   // Brackets inside strings do not count.
   EXPECT_EQ(inputError([] { checkJsonText("{\"a\": \"" + std::string(100, '[') + "\"}", "s.json"); }), "no InputError");
+}
+
+// TinyXML parses recursively: 100 000 nested elements overflowed its stack (SIGSEGV) in the URDF
+// loader and the SRDF reader alike.
+TEST_F(Hostile, DeeplyNestedUrdfAndSrdfAreRefusedBeforeParsing) {
+  std::string nested;
+  for (int k = 0; k < 100000; ++k) nested += "<a>";
+  for (int k = 0; k < 100000; ++k) nested += "</a>";
+  const std::string urdf = dir_.file("deep.urdf", "<robot name=\"x\">\n" + nested + "</robot>");
+  const CliRun inspect = runCli("inspect " + urdf);
+  EXPECT_EQ(inspect.exit_code, 2) << inspect.output();
+  EXPECT_EQ(inspect.err, "error: " + urdf + ": line 2, column 190: elements nested deeper than 64 levels (a URDF needs "
+                                            "5, an SRDF 3)\n");
+  EXPECT_EQ(inputError([&] { parseSrdf("<robot name=\"x\">" + nested + "</robot>", "deep.srdf"); }),
+            "deep.srdf: line 1, column 206: elements nested deeper than 64 levels (a URDF needs 5, an SRDF 3)");
+  // Comments, CDATA, declarations, quoted '>' and self-closed elements open no level.
+  std::string flat = "<?xml version=\"1.0\"?><!DOCTYPE robot><robot name=\"a>b\">";
+  for (int k = 0; k < 1000; ++k) flat += "<!-- <a> --><![CDATA[<a>]]><disable_collisions link1=\"a\" link2=\"b\"/>";
+  EXPECT_EQ(inputError([&] { parseSrdf(flat + "</robot>", "flat.srdf"); }), "no InputError");
 }
 
 TEST_F(Hostile, DegenerateOrHugeStlMeshesAreRefused) {
