@@ -170,6 +170,7 @@ TEST(CollisionsCli, OverlappingSpheresAreRefusedThenTheWrittenSrdfLetsTheMission
             std::string::npos)
       << accepted.out;
   EXPECT_NE(accepted.out.find(" 1 Always"), std::string::npos) << accepted.out;
+  EXPECT_NE(accepted.out.find("in contact by design: arm_l5 - arm_l7 (Always)\n"), std::string::npos) << accepted.out;
 
   const std::string out = (dir.path() / "out").string();
   const auto plan = runCli("plan " + mission + " -o " + out + " -q");

@@ -32,8 +32,9 @@ std::string jointList(const RobotModel& model, const std::vector<int>& joints) {
   return out.empty() ? "none" : out;
 }
 
-// The self pairs the collision checks leave out, and where they come from: the SRDF (by reason)
-// and /robot/disabled_collisions.
+// The self pairs the collision checks leave out, and where they come from: the SRDF (counted by
+// reason, and named but for the Adjacent and Never ones, which are routine) and
+// /robot/disabled_collisions.
 std::string disabledPairsText(const Mission& mission, const MissionScene& scene) {
   std::string out;
   if (!scene.srdf_path.empty()) {
@@ -43,6 +44,11 @@ std::string disabledPairsText(const Mission& mission, const MissionScene& scene)
     std::string by;
     for (const auto& [reason, count] : reasons) by += (by.empty() ? "" : ", ") + std::to_string(count) + " " + reason;
     if (!by.empty()) out += " (" + by + ")";
+    std::string named;
+    for (const DisabledCollision& d : scene.srdf_disabled)
+      if (d.reason != "Adjacent" && d.reason != "Never")
+        named += (named.empty() ? "" : ", ") + d.link1 + " - " + d.link2 + (d.reason.empty() ? "" : " (" + d.reason + ")");
+    if (!named.empty()) out += "; in contact by design: " + named;
   } else {
     out = "no SRDF (none named in robot.srdf, none at " + srdfPathForUrdf(mission.robot.urdf_path) + ")";
   }
