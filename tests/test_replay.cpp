@@ -155,5 +155,56 @@ TEST_F(ReplayPage, GltfHoldsTheAnimatedBodiesAndTheBaseFollowsTheCsv) {
   EXPECT_EQ(matched, t.size());
 }
 
+// An STL mesh (here an obstacle: a tetrahedron scaled by 2, far from the arm) is in the page as
+// its scaled triangle soup and in the glTF as a 12-vertex mesh.
+TEST(Replay, StlMeshesAreInThePageAndTheGltf) {
+  TempDir dir("replay_mesh");
+  fs::copy_file(RNSPLAN_SOURCE_DIR "/docs/first-plan/arm3.urdf", dir.path() / "arm3.urdf");
+  const double v[4][3] = {{0, 0, 0}, {0.1, 0, 0}, {0, 0.1, 0}, {0, 0, 0.1}};
+  const int faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  std::ostringstream stl;
+  stl << "solid tetra\n";
+  for (const auto& f : faces) {
+    stl << "facet normal 0 0 0\nouter loop\n";
+    for (int i : f) stl << "vertex " << v[i][0] << " " << v[i][1] << " " << v[i][2] << "\n";
+    stl << "endloop\nendfacet\n";
+  }
+  stl << "endsolid tetra\n";
+  dir.file("tetra.stl", stl.str());
+  std::string mission = test::readFile(kMission);
+  const std::string crate = R"({"name": "crate")";
+  mission.replace(mission.find(crate), 0,
+                  R"({"name": "tetra", "mesh": {"file": "tetra.stl", "scale": [2, 2, 2]}, "pose": {"xyz": [-3, 0, 0]}}, )");
+  const std::string path = dir.file("m.json", mission);
+  const std::string out = (dir.path() / "plan").string();
+  ASSERT_EQ(runCli("plan " + path + " -o " + out + " -q").exit_code, 0);
+  ASSERT_EQ(runCli("replay " + path + " " + out).exit_code, 0);
+  const std::string page = test::readFile(fs::path(out) / "replay.html");
+  const std::string open = "<script id=\"plan\" type=\"application/json\">";
+  const std::size_t at = page.find(open) + open.size();
+  const nlohmann::json data = nlohmann::json::parse(page.substr(at, page.find("</script>", at) - at));
+  std::size_t meshes = 0;
+  for (const nlohmann::json& shape : data["shapes"]) {
+    if (shape["kind"] != "mesh") continue;
+    ++meshes;
+    EXPECT_EQ(shape["body"], -1);
+    EXPECT_EQ(shape["xyz"], nlohmann::json({-3, 0, 0}));
+    ASSERT_EQ(shape["vertices"].size(), 36u);
+    for (int k = 0; k < 12; ++k)
+      for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(shape["vertices"][3 * k + i].get<double>(), 2 * v[faces[k / 3][k % 3]][i]);
+  }
+  EXPECT_EQ(meshes, 1u);
+  const std::string glb = test::readFile(fs::path(out) / "replay.glb");
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  std::string error, warning;
+  ASSERT_TRUE(loader.LoadBinaryFromMemory(&model, &error, &warning, reinterpret_cast<const unsigned char*>(glb.data()),
+                                          static_cast<unsigned int>(glb.size())))
+      << error;
+  std::size_t twelve = 0;
+  for (const tinygltf::Mesh& mesh : model.meshes) twelve += model.accessors[mesh.primitives[0].attributes.at("POSITION")].count == 12;
+  EXPECT_EQ(twelve, 1u);
+}
+
 }  // namespace
 }  // namespace rnsplan
