@@ -58,7 +58,7 @@ set(RNSPLAN_OMPL_LIBRARIES ${OMPL_LIBRARIES})
 list(FILTER RNSPLAN_OMPL_LIBRARIES INCLUDE REGEX "ompl")
 message(STATUS "rnsplan dependencies: Eigen ${Eigen3_VERSION}, OMPL ${OMPL_VERSION}, "
                "FCL ${fcl_VERSION}, urdfdom ${urdfdom_VERSION}, CLI11 ${CLI11_VERSION}, "
-               "nlohmann_json ${nlohmann_json_VERSION}")
+               "nlohmann_json ${nlohmann_json_VERSION}, TinyGLTF ${TinyGLTF_VERSION}")
 
 set(RNSPLAN_WARNINGS -Wall -Wextra)
 

@@ -7,6 +7,7 @@
 // so it opens offline from a file:// URL and loads nothing.
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 

@@ -7,9 +7,11 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <sstream>
+#include <tuple>
 
 #include "collision/collision_query.hpp"
 #include "collision/stl_mesh.hpp"
