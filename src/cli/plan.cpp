@@ -35,6 +35,7 @@ struct PlanCliOptions {
 // The files the run reads, which no output may replace.
 std::vector<std::string> inputFiles(const std::string& mission_file, const Mission& mission, const MissionScene& scene) {
   std::vector<std::string> files{mission_file, mission.robot.urdf_path};
+  if (!scene.srdf_path.empty()) files.push_back(scene.srdf_path);
   for (const Mission::Obstacle& o : mission.environment)
     if (!o.mesh_path.empty()) files.push_back(o.mesh_path);
   for (const Body& body : scene.model->bodies())
