@@ -26,6 +26,7 @@ void setupPlan(CLI::App& app, int& exit_code);
 void setupCheck(CLI::App& app, int& exit_code);
 void setupSimulate(CLI::App& app, int& exit_code);
 void setupRegress(CLI::App& app, int& exit_code);
+void setupIdentify(CLI::App& app, int& exit_code);
 void setupCollisions(CLI::App& app, int& exit_code);
 void setupPlot(CLI::App& app, int& exit_code);
 void setupReplay(CLI::App& app, int& exit_code);

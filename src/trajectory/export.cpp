@@ -15,13 +15,17 @@ void put(std::string& out, double v) {
   out += buf;
 }
 
+// Columns of trajectory.csv: t, q and dq of every joint, the base pose.
+double trajectoryColumns(std::size_t joints) { return 1.0 + 2.0 * static_cast<double>(joints) + 7.0; }
+
 }  // namespace
 
-std::string trajectoryCsv(const Trajectory& tr) {
+std::string trajectoryCsv(const Trajectory& tr, bool with_twist) {
   std::string out = "t";
   for (const std::string& j : tr.joint_names) out += ",q." + j;
   for (const std::string& j : tr.joint_names) out += ",dq." + j;
-  out += ",base.x,base.y,base.z,base.qw,base.qx,base.qy,base.qz\n";
+  out += ",base.x,base.y,base.z,base.qw,base.qx,base.qy,base.qz";
+  out += with_twist ? ",base.vx,base.vy,base.vz,base.wx,base.wy,base.wz\n" : "\n";
   for (const TrajectorySample& s : tr.samples) {
     put(out, s.t);
     for (Eigen::Index i = 0; i < s.q.size(); ++i) out += ",", put(out, s.q(i));
@@ -31,6 +35,10 @@ std::string trajectoryCsv(const Trajectory& tr) {
     out += ",", put(out, s.q_IB.x());
     out += ",", put(out, s.q_IB.y());
     out += ",", put(out, s.q_IB.z());
+    if (with_twist) {
+      for (int i = 0; i < 3; ++i) out += ",", put(out, s.v_B(i));
+      for (int i = 0; i < 3; ++i) out += ",", put(out, s.w_B(i));
+    }
     out += "\n";
   }
   return out;
@@ -70,11 +78,15 @@ std::string wheelsCsv(const WheelSchedule& w) {
   return out;
 }
 
+bool trajectoryFits(std::size_t samples, std::size_t joints) {
+  return trajectoryColumns(joints) * static_cast<double>(samples) <= limits::kMaxOutputNumbers;
+}
+
 void checkTrajectorySize(const std::string& mission_file, double duration_s, std::size_t samples,
                          std::size_t joints, double dt) {
-  const double columns = 1.0 + 2.0 * static_cast<double>(joints) + 7.0;  // t, q, dq, base pose
+  const double columns = trajectoryColumns(joints);
+  if (trajectoryFits(samples, joints)) return;
   const double numbers = columns * static_cast<double>(samples);
-  if (numbers <= limits::kMaxOutputNumbers) return;
   throw InputError(mission_file, "/output/dt",
                    "the plan lasts " + shortNumber(duration_s) + " s: " + shortNumber(static_cast<double>(samples)) +
                        " samples of " + shortNumber(columns) + " columns at output.dt = " + shortNumber(dt) +

@@ -12,9 +12,13 @@
 
 namespace rnsplan {
 
-std::string trajectoryCsv(const Trajectory& trajectory);
+// with_twist adds the base twist columns base.vx .. base.wz (a motion record, csv_reader.hpp).
+std::string trajectoryCsv(const Trajectory& trajectory, bool with_twist = false);
 nlohmann::json trajectoryJson(const Trajectory& trajectory);
 std::string wheelsCsv(const WheelSchedule& wheels);
+
+// Whether `samples` rows of `joints` moving joints stay within limits::kMaxOutputNumbers.
+bool trajectoryFits(std::size_t samples, std::size_t joints);
 
 // Refuses a trajectory whose files would exceed limits::kMaxOutputNumbers (samples x CSV
 // columns), before its samples are computed: InputError naming mission_file, /output/dt (the
