@@ -35,6 +35,17 @@ std::string run(const std::string& command) {
   return out;
 }
 
+// A .glb read by TinyGLTF (its error as the failure message).
+::testing::AssertionResult loadGlb(const fs::path& path, tinygltf::Model& model) {
+  const std::string glb = test::readFile(path);
+  tinygltf::TinyGLTF loader;
+  std::string error, warning;
+  if (loader.LoadBinaryFromMemory(&model, &error, &warning, reinterpret_cast<const unsigned char*>(glb.data()),
+                                  static_cast<unsigned int>(glb.size())))
+    return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << path << ": " << error;
+}
+
 class ReplayPage : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -114,14 +125,9 @@ TEST_F(ReplayPage, HeadlessChromiumDrawsTheRobotMovingWithTheNetworkClosed) {
 // the frame times, and the base node's translations are the base positions of trajectory.csv at
 // those times (the CSV's prediction, against the scene's base placed from the fixed CoM).
 TEST_F(ReplayPage, GltfHoldsTheAnimatedBodiesAndTheBaseFollowsTheCsv) {
-  const std::string glb = test::readFile(fs::path(out_) / "replay.glb");
-  ASSERT_EQ(glb.substr(0, 4), "glTF");
+  ASSERT_EQ(test::readFile(fs::path(out_) / "replay.glb").substr(0, 4), "glTF");
   tinygltf::Model model;
-  tinygltf::TinyGLTF loader;
-  std::string error, warning;
-  ASSERT_TRUE(loader.LoadBinaryFromMemory(&model, &error, &warning, reinterpret_cast<const unsigned char*>(glb.data()),
-                                          static_cast<unsigned int>(glb.size())))
-      << error;
+  ASSERT_TRUE(loadGlb(fs::path(out_) / "replay.glb", model));
   EXPECT_EQ(model.asset.version, "2.0");
   ASSERT_EQ(model.animations.size(), 1u);
   const tinygltf::Animation& animation = model.animations[0];
@@ -194,13 +200,8 @@ TEST(Replay, StlMeshesAreInThePageAndTheGltf) {
       for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(shape["vertices"][3 * k + i].get<double>(), 2 * v[faces[k / 3][k % 3]][i]);
   }
   EXPECT_EQ(meshes, 1u);
-  const std::string glb = test::readFile(fs::path(out) / "replay.glb");
   tinygltf::Model model;
-  tinygltf::TinyGLTF loader;
-  std::string error, warning;
-  ASSERT_TRUE(loader.LoadBinaryFromMemory(&model, &error, &warning, reinterpret_cast<const unsigned char*>(glb.data()),
-                                          static_cast<unsigned int>(glb.size())))
-      << error;
+  ASSERT_TRUE(loadGlb(fs::path(out) / "replay.glb", model));
   std::size_t twelve = 0;
   for (const tinygltf::Mesh& mesh : model.meshes) twelve += model.accessors[mesh.primitives[0].attributes.at("POSITION")].count == 12;
   EXPECT_EQ(twelve, 1u);
