@@ -48,6 +48,7 @@ find_package(fcl REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)  # Debian libtinygltf-dev (its shared library): replay.glb
 # TinyXML, urdfdom's XML parser (libtinyxml-dev comes with liburdfdom-dev): line numbers of XML errors.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TinyXML REQUIRED IMPORTED_TARGET tinyxml)
@@ -59,7 +60,7 @@ set(RNSPLAN_OMPL_LIBRARIES ${OMPL_LIBRARIES})
 list(FILTER RNSPLAN_OMPL_LIBRARIES INCLUDE REGEX "ompl")
 message(STATUS "rnsplan dependencies: Eigen ${Eigen3_VERSION}, OMPL ${OMPL_VERSION}, "
                "FCL ${fcl_VERSION}, urdfdom ${urdfdom_VERSION}, CLI11 ${CLI11_VERSION}, "
-               "nlohmann_json ${nlohmann_json_VERSION}, NLopt ${NLopt_VERSION}")
+               "nlohmann_json ${nlohmann_json_VERSION}, NLopt ${NLopt_VERSION}, TinyGLTF ${TinyGLTF_VERSION}")
 
 set(RNSPLAN_WARNINGS -Wall -Wextra)
 
@@ -81,8 +82,21 @@ target_compile_definitions(rnsplan_core PUBLIC RNSPLAN_VERSION="${PROJECT_VERSIO
 # --- command-line tool --------------------------------------------------------------------
 file(GLOB RNSPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(rnsplan ${RNSPLAN_CLI_SOURCES})
-target_link_libraries(rnsplan PRIVATE rnsplan::core CLI11::CLI11)
+target_link_libraries(rnsplan PRIVATE rnsplan::core CLI11::CLI11 TinyGLTF::TinyGLTF)
 target_compile_options(rnsplan PRIVATE ${RNSPLAN_WARNINGS})
+# three.js for `rnsplan replay` (Debian libjs-three), read when a page is written.
+set(RNSPLAN_THREE_DIR /usr/share/javascript/three CACHE PATH "three.js (three.min.js, examples/js/controls/)")
+target_compile_definitions(rnsplan PRIVATE RNSPLAN_THREE_DIR="${RNSPLAN_THREE_DIR}")
+# Data files the CLI finds beside its binary (src/cli/plan_folder.hpp, shareFile): copied into the
+# build tree at configure time (a change re-runs the copy) and installed under share/rnsplan/.
+file(GLOB RNSPLAN_SHARE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/share/rnsplan/*)
+foreach(f ${RNSPLAN_SHARE_FILES})
+  get_filename_component(name ${f} NAME)
+  configure_file(${f} ${CMAKE_BINARY_DIR}/share/rnsplan/${name} COPYONLY)
+endforeach()
+include(GNUInstallDirs)
+install(TARGETS rnsplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${RNSPLAN_SHARE_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/rnsplan)
 
 # --- tests --------------------------------------------------------------------------------
 if(RNSPLAN_BUILD_TESTS)
@@ -94,7 +108,7 @@ if(RNSPLAN_BUILD_TESTS)
                                                    ${PROJECT_SOURCE_DIR}/tests/hostile/*.cpp)
   add_executable(rnsplan_tests ${RNSPLAN_TEST_SOURCES})
   target_include_directories(rnsplan_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_link_libraries(rnsplan_tests PRIVATE rnsplan::core GTest::gtest GTest::gtest_main)
+  target_link_libraries(rnsplan_tests PRIVATE rnsplan::core GTest::gtest GTest::gtest_main TinyGLTF::TinyGLTF)
   target_compile_options(rnsplan_tests PRIVATE ${RNSPLAN_WARNINGS})
   target_compile_definitions(rnsplan_tests PRIVATE
     RNSPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RNSPLAN_CLI="$<TARGET_FILE:rnsplan>")

@@ -5,12 +5,12 @@ _rnsplan() {
   prev=${COMP_WORDS[COMP_CWORD-1]}
   cmd=${COMP_WORDS[1]}
   if [[ $COMP_CWORD -eq 1 ]]; then
-    COMPREPLY=($(compgen -W "plan check inspect simulate regress identify control --help --version" -- "$cur"))
+    COMPREPLY=($(compgen -W "plan check inspect simulate regress identify control collisions plot replay --help --version" -- "$cur"))
     return
   fi
   case $prev in
     -o|--output|--junit|--bench-json|--record) COMPREPLY=($(compgen -f -- "$cur")); return ;;
-    --seed|--time-limit|--dt|-j|--bench|--q|--step|--servo|--noise|--noise-seed|--unknown|--duration|--harmonics|--evaluations) return ;;
+    --seed|--time-limit|--dt|-j|--bench|--q|--step|--servo|--noise|--noise-seed|--unknown|--duration|--harmonics|--evaluations|--samples|--always-fraction|--never-margin) return ;;
   esac
   local opts
   case $cmd in
@@ -21,11 +21,15 @@ _rnsplan() {
     identify) opts="--unknown -o --output --json --design --duration --harmonics --evaluations --seed --help" ;;
     regress) opts="-j --junit --bench --bench-json -o --help" ;;
     control) opts="-o --output --quiet --help" ;;
+    collisions) opts="-o --output --samples --always-fraction --never-margin --seed --help" ;;
+    plot|replay) opts="--help" ;;
   esac
   if [[ $cur == -* ]]; then
     COMPREPLY=($(compgen -W "$opts" -- "$cur"))
-  elif [[ $cmd == inspect ]]; then
+  elif [[ $cmd == inspect || $cmd == collisions ]]; then
     COMPREPLY=($(compgen -f -X '!*.@(urdf|json)' -- "$cur") $(compgen -d -- "$cur"))
+  elif [[ ($cmd == plot || $cmd == replay) && $COMP_CWORD -ge 3 ]]; then
+    COMPREPLY=($(compgen -d -- "$cur"))
   elif [[ ($cmd == simulate || $cmd == identify) && $COMP_CWORD -ge 3 ]]; then
     COMPREPLY=($(compgen -f -X '!*.csv' -- "$cur") $(compgen -d -- "$cur"))
   else

@@ -28,5 +28,8 @@ void setupSimulate(CLI::App& app, int& exit_code);
 void setupRegress(CLI::App& app, int& exit_code);
 void setupIdentify(CLI::App& app, int& exit_code);
 void setupControl(CLI::App& app, int& exit_code);
+void setupCollisions(CLI::App& app, int& exit_code);
+void setupPlot(CLI::App& app, int& exit_code);
+void setupReplay(CLI::App& app, int& exit_code);
 
 }  // namespace rnsplan::cli

@@ -61,6 +61,9 @@ int main(int argc, char** argv) {
   setupRegress(app, exit_code);
   setupIdentify(app, exit_code);
   setupControl(app, exit_code);
+  setupCollisions(app, exit_code);
+  setupPlot(app, exit_code);
+  setupReplay(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/plan_folder.hpp"
 #include "identify/motion_record.hpp"
 #include "mission/mission.hpp"
 #include "model/errors.hpp"
@@ -114,13 +115,7 @@ int runSimulate(const SimulateOptions& opt) {
     throw InputError(opt.mission, "/tasks", "none: a mission with only a \"control\" section is run by `rnsplan control`");
   const MissionScene scene = loadMissionScene(mission);
   wrapContinuousJointGoals(mission, *scene.model);  // as plan does (its notes are plan's to show)
-  TrajectoryFile file = readTrajectoryCsv(opt.trajectory, scene.model->jointNames());
-  const std::filesystem::path spans_path = std::filesystem::path(opt.trajectory).parent_path() / "trajectory.json";
-  if (std::filesystem::exists(spans_path)) {
-    const std::vector<TaskSpan> spans = readTaskSpans(spans_path.string());
-    checkTaskSpans(mission, file.trajectory, spans, spans_path.string());
-    file.trajectory.tasks = spans;
-  }
+  const TrajectoryFile file = readTrajectoryWithSpans(mission, *scene.model, opt.trajectory);
   if (opt.step > 0.0 && opt.servo * opt.step > 1.0)
     throw InputError("--servo", "", shortNumber(opt.servo) + " rad/s at --step " + shortNumber(opt.step) +
                                         " s: w h = " + shortNumber(opt.servo * opt.step) +

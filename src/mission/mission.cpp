@@ -341,11 +341,14 @@ class Reader {
 // --- the sections of a mission ------------------------------------------------------------
 
 Mission::Robot parseRobot(const Reader& r, const json& j, const std::string& p) {
-  r.object(j, p, {"urdf", "reaction_wheels", "disabled_collisions", "locked_joints", "padding_m"});
+  r.object(j, p, {"urdf", "srdf", "reaction_wheels", "disabled_collisions", "locked_joints", "padding_m"});
   Mission::Robot robot;
   const json& urdf = r.require(j, p, "urdf", "the robot's URDF file, relative to the mission file");
   robot.urdf = r.string(urdf, child(p, "urdf"), "URDF file path, relative to the mission file");
   robot.urdf_path = r.existingFile(robot.urdf, child(p, "urdf"), "URDF file");
+  if (const json* v = Reader::find(j, "srdf"))
+    robot.srdf_path = r.existingFile(r.string(*v, child(p, "srdf"), "SRDF file path, relative to the mission file"),
+                                     child(p, "srdf"), "SRDF file");
   if (const json* v = Reader::find(j, "reaction_wheels"))
     robot.reaction_wheels = r.names(*v, child(p, "reaction_wheels"), "joint name", false);
   if (const json* v = Reader::find(j, "disabled_collisions")) {
@@ -695,15 +698,6 @@ class PointerTracker {
   Dom dom_;
   std::vector<Level> levels_;
 };
-
-// "line L, column C" of the character at 1-based byte offset `byte` (nlohmann's parse_error).
-std::string lineColumn(const std::string& text, std::size_t byte) {
-  const std::size_t at = std::min(byte == 0 ? 0 : byte - 1, text.size());
-  const std::size_t line = 1 + static_cast<std::size_t>(std::count(text.begin(), text.begin() + at, '\n'));
-  const std::size_t line_start = at == 0 ? 0 : text.rfind('\n', at - 1);
-  const std::size_t column = line_start == std::string::npos || at == 0 ? at + 1 : at - line_start;
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
 
 // nlohmann's reason without its "[json.exception.*] " and "parse error at line L, column C: "
 // prefixes, on one line.
