@@ -127,7 +127,9 @@ IdentifiableSet identifiableSet(const RobotModel& model, Workspace& ws, const Id
   const Eigen::MatrixXd R11 = R.leftCols(set.rank);
   const Eigen::MatrixXd R12 = R.rightCols(c - set.rank);
   // Scaled: W2 D2^-1 = W1 D1^-1 Ks; unscaled K = D1^-1 Ks D2.
-  const Eigen::MatrixXd Ks = R11.triangularView<Eigen::Upper>().solve(R12);
+  // (Eigen's triangular solve indexes element (0, 0) of an empty right-hand side: full rank skips it.)
+  const Eigen::MatrixXd Ks = c > set.rank ? Eigen::MatrixXd(R11.triangularView<Eigen::Upper>().solve(R12))
+                                          : Eigen::MatrixXd(set.rank, 0);
   set.K.resize(set.rank, c - set.rank);
   for (int i = 0; i < set.rank; ++i)
     for (int j = 0; j < c - set.rank; ++j)

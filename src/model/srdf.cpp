@@ -46,7 +46,9 @@ Srdf parseSrdf(const std::string& xml, const std::string& source) {
   for (const TiXmlElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string kind = e->Value();
     if (kind != "disable_collisions" && kind != "enable_collisions") continue;
-    const auto [a, b] = entryLinks(e, source);
+    const auto links = entryLinks(e, source);
+    const std::string& a = links.first;
+    const std::string& b = links.second;
     auto& list = srdf.disabled;
     list.erase(std::remove_if(list.begin(), list.end(), [&](const DisabledCollision& d) { return samePair(d, a, b); }),
                list.end());
