@@ -125,7 +125,9 @@ TEST_F(CliFacts, CheckNotesThatAGoalLargerThanTheRnsNeedsLoops) {
 TEST_F(CliFacts, CheckGivesTheBaseTurnThatTheLoopsOfAFullJointGoalMustMakeUpFor) {
   // servicer7, wheels off: a full configuration 2 mrad of arm_j1 away from the start. The
   // straight joint path turns the base by w0 = -Hw^-1 Hbar dq to first order (the closed form
-  // from the coupling at the start, relative error ~1e-3 here).
+  // from the coupling at the segment's midpoint, second-order terms ~1e-6 relative). The
+  // inverse kinematics stops within half a tolerance (1e-5 rad: ~1e-3 of the 2 mrad) and check
+  // prints three significant digits (up to 5e-3 relative): the bound is their sum, rounded.
   const auto full_goal = [](double j1) {
     return [j1](nlohmann::json& m) {
       nlohmann::json joints = nlohmann::json::object();
@@ -149,7 +151,7 @@ TEST_F(CliFacts, CheckGivesTheBaseTurnThatTheLoopsOfAFullJointGoalMustMakeUpFor)
   dq(*model.findJoint("arm_j1")) = 0.002;
   angularCoupling(model, ws, q);
   const double expected = baseAngularVelocity(ws, dq).norm();
-  EXPECT_NEAR(printed, expected, 5e-3 * expected) << r.out;
+  EXPECT_NEAR(printed, expected, 6e-3 * expected) << r.out;
   EXPECT_NE(r.out.find("goal dimension 7 exceeds the RNS dimension 4"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("costly"), std::string::npos) << r.out;  // 2e-5 rad: a short loop
 

@@ -420,7 +420,9 @@ TEST(PlanCli, SamplesTooCoarseForTheTimingAreSlowedDownUntilTheyHoldTheAttitude)
   EXPECT_LE(report["attitude_error_rad_max"].get<double>(), 1e-6);
   const double ratio = report["tasks"][0]["duration_s"].get<double>() / fine_report["tasks"][0]["duration_s"].get<double>();
   EXPECT_GE(ratio, 1.9);
-  EXPECT_NEAR(std::exp2(std::round(std::log2(ratio))), ratio, 1e-3 * ratio) << "slowed by " << ratio;
+  // Uniformly scaled limits scale the TOPP-RA profile exactly; only the stage grid's rounding
+  // differs (2e-7 relative measured), so 1e-5 separates a power of two from anything else.
+  EXPECT_NEAR(std::exp2(std::round(std::log2(ratio))), ratio, 1e-5 * ratio) << "slowed by " << ratio;
   EXPECT_EQ(runCli("simulate " + coarse + " " + coarse_out + "/trajectory.csv --json > /dev/null"), 0);
 
   // A tolerance of 1e-9 rad: even 16 times slower the samples 2 s apart do not hold it.
