@@ -168,6 +168,44 @@ TEST_F(CliFacts, CheckGivesTheBaseTurnThatTheLoopsOfAFullJointGoalMustMakeUpFor)
   EXPECT_EQ(assist.out.find(label), std::string::npos) << assist.out;
 }
 
+TEST_F(CliFacts, CheckMeasuresEachTaskFromThePreviousTasksNearestGoalConfiguration) {
+  // servicer7, wheels off: task 1 a one-joint goal (arm_j1 = 0.5, trackable: no note), task 2
+  // a full configuration 2 mrad of arm_j4 beyond it. Task 2's straight path starts where task 1's
+  // inverse kinematics ended (arm_j1 = 0.5), so its turn is the closed form of that 2 mrad
+  // segment (bound as in the test above), not of the path from the start, which also swings
+  // arm_j1 by 0.5 rad and turns the base two orders of magnitude more.
+  const CliResult r = run("check " + mission("servicer7-reach-handle", [](nlohmann::json& m) {
+    nlohmann::json first = m["tasks"][0], second = m["tasks"][0];
+    first["name"] = "swing";
+    first["goal"] = {{"joints", {{"arm_j1", 0.5}}}};
+    first["tolerance"] = {{"joint_rad", 1e-5}};
+    nlohmann::json joints = nlohmann::json::object();
+    for (int k = 1; k <= 7; ++k) joints["arm_j" + std::to_string(k)] = k == 2 ? 0.2 : 0.0;
+    joints["arm_j1"] = 0.5;
+    joints["arm_j4"] = 0.002;
+    second["name"] = "nudge";
+    second["goal"] = {{"joints", joints}};
+    second["tolerance"] = {{"joint_rad", 1e-5}};
+    m["tasks"] = {first, second};
+  }));
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const std::string label = "the straight joint path to the nearest goal configuration turns the base ";
+  const std::size_t at = r.out.find(label);
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_GT(at, r.out.find("  nudge ")) << r.out;  // the 7-D task's line, not the trackable one's
+  const double printed = std::stod(r.out.substr(at + label.size()));
+  const RobotModel model = loadUrdfFile(kSource + "/robots/servicer7/servicer7.urdf");
+  Workspace ws(model);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.numJoints()), dq = q;
+  q(*model.findJoint("arm_j2")) = 0.2;
+  q(*model.findJoint("arm_j1")) = 0.5;
+  q(*model.findJoint("arm_j4")) = 0.001;  // the segment's midpoint
+  dq(*model.findJoint("arm_j4")) = 0.002;
+  angularCoupling(model, ws, q);
+  const double expected = baseAngularVelocity(ws, dq).norm();
+  EXPECT_NEAR(printed, expected, 6e-3 * expected) << r.out;
+}
+
 TEST_F(CliFacts, IntegrableRnsIsAWarningAndInspectReportsTheRank) {
   // Five symmetric rotors on a box: Hbar constant, RNS of dimension 2 integrable (closed form,
   // see tests/random_robot.hpp), so the first-level brackets span 2 of 5 and sigma_b = 0.

@@ -183,9 +183,11 @@ int runCheck(const CheckOptions& opt) {
     // A goal of no more dimensions than the RNS can be tracked by null-space task control
     // (a leaf of D meets its goal set); a larger one, a full configuration say, lies off the leaf
     // and needs loops, the longer the more its straight joint path turns the base.
+    // Every task's nearest goal configuration is where the next one is measured from.
     Eigen::VectorXd x_goal = x_from;
     std::uint64_t ik_work = 0;
-    if (arm_holds_attitude && dim > rns_dim && goal.solveNear(scratch, x_goal, ik_work)) {
+    const bool x_goal_found = arm_holds_attitude && goal.solveNear(scratch, x_goal, ik_work);
+    if (x_goal_found && dim > rns_dim) {
       const double turn = sys.straightSegmentTurn(scratch, x_from, x_goal).norm();
       std::printf("  %-22s the straight joint path to the nearest goal configuration turns the base %.3g rad\n", "",
                   turn);
@@ -202,7 +204,7 @@ int runCheck(const CheckOptions& opt) {
                                             : ""));
       }
     }
-    x_from = x_goal;
+    if (x_goal_found) x_from = x_goal;
     if (!brackets_span)
       warnings.push_back("task \"" + task.name + "\": the RNS and its first-level brackets span only " +
                          std::to_string(brackets.span_rank) + " of " + std::to_string(brackets.n) +
