@@ -2,7 +2,11 @@
 // rns_steering.hpp).
 #include "planners/rns_steering.hpp"
 
+#include "dynamics/rns_brackets.hpp"
+
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -46,6 +50,36 @@ std::uint64_t hashEndpoints(const Eigen::VectorXd& a, const Eigen::VectorXd& b) 
 }
 
 }  // namespace
+
+bool RnsSteering::bracketSeed(RnsScratch& s, const Eigen::VectorXd& from, const Eigen::VectorXd& across,
+                              Eigen::MatrixXd& lambda) const {
+  // First-order bracket expansion (PHYSICS.md sec. 3; Sussmann 1993): the control
+  // v = N (c + sum_k A_k cos w_k t + B_k sin w_k t), w_k = 2 pi k, sweeps the signed areas
+  // S = sum_k (A_k B_k^T - B_k A_k^T) / (2 w_k) in the coordinates of the RNS basis N and moves q
+  // across D by sum_{a<b} S_ab [X_a, X_b]. The areas: least squares with minimum norm; S is
+  // split into rank-2 blocks sigma (y x^T - x y^T) (x the top eigenvector of S^T S, y = S x /
+  // sigma), the largest on the first harmonic, with A = c y, B = c x, c = sqrt(2 w sigma).
+  const BracketAnalysis b = analyzeBrackets(system_.model(), s.ws, system_.fullFromDriven(s, from), system_.driven());
+  const int r = b.rns_dimension;
+  if (r < 2 || b.across.cols() == 0) return false;
+  const Eigen::VectorXd areas = b.across.completeOrthogonalDecomposition().solve(across);
+  if (!areas.allFinite()) return false;
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(r, r);
+  for (int a = 0, k = 0; a < r; ++a)
+    for (int c = a + 1; c < r; ++c, ++k) S(a, c) = areas(k), S(c, a) = -areas(k);
+  for (int k = 1; k <= options_.harmonics; ++k) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(S.transpose() * S);
+    const Eigen::VectorXd x = eig.eigenvectors().col(r - 1);
+    const double sigma = (S * x).norm();
+    if (!(sigma > 0.0)) break;
+    const Eigen::VectorXd y = S * x / sigma;
+    const double c = std::sqrt(2.0 * 2.0 * M_PI * k * sigma);
+    lambda.col(2 * k) = b.basis * (c * y);      // cosine
+    lambda.col(2 * k - 1) = b.basis * (c * x);  // sine
+    S -= sigma * (y * x.transpose() - x * y.transpose());
+  }
+  return lambda.allFinite();
+}
 
 SteeredPath SteeredPath::reversed() const {
   // The same curve run backwards: q'(t) = q(1 - t), so its rates change sign.
@@ -140,7 +174,7 @@ Eigen::VectorXd RnsSteering::integrate(RnsScratch& s, const Eigen::VectorXd& x0,
 }
 
 bool RnsSteering::steer(RnsScratch& s, const Eigen::VectorXd& from, const Eigen::VectorXd& to, SteeredPath& out,
-                        std::uint64_t& work) const {
+                        std::uint64_t& work, bool closure) const {
   const int na = system_.numDriven();
   const int nb = 2 * options_.harmonics + 1;
   const std::uint64_t variational_cost = static_cast<std::uint64_t>(kCoarseSteps) * (1 + 2 * na);
@@ -159,11 +193,23 @@ bool RnsSteering::steer(RnsScratch& s, const Eigen::VectorXd& from, const Eigen:
   const double amplitude = 0.5 * std::sqrt(across) + 0.05 * delta.norm();
   std::uint64_t rng = hashEndpoints(from, to);
 
-  for (int attempt = 0; attempt < options_.attempts; ++attempt) {
+  // With `closure`, pure RNS: the pseudo-random harmonics, then the loops of the bracket
+  // expansion (first-order: for a wide gap its loops can be far too large or small, and a
+  // failed solve costs a full Levenberg-Marquardt run, so only where the search needs this one
+  // connection).
+  Eigen::MatrixXd bracket_seed = Eigen::MatrixXd::Zero(na, nb);
+  bracket_seed.col(0) = delta;
+  const bool has_bracket_seed = closure && system_.stateSize() == na && system_.wheelShare() == 0.0 &&
+                                bracketSeed(s, from, delta - along, bracket_seed);
+  for (int attempt = 0; attempt < options_.attempts + (has_bracket_seed ? 1 : 0); ++attempt) {
     Eigen::MatrixXd lambda(na, nb);
-    lambda.col(0) = delta;
-    for (int m = 1; m < nb; ++m)
-      for (int i = 0; i < na; ++i) lambda(i, m) = amplitude * nextUniform(rng);
+    if (has_bracket_seed && attempt == options_.attempts) {
+      lambda = bracket_seed;
+    } else {
+      lambda.col(0) = delta;
+      for (int m = 1; m < nb; ++m)
+        for (int i = 0; i < na; ++i) lambda(i, m) = amplitude * nextUniform(rng);
+    }
     Eigen::MatrixXd Z, Z_trial;
     Eigen::VectorXd r = integrate(s, from, lambda, kCoarseSteps, &Z, nullptr) - to;
     work += variational_cost;

@@ -10,7 +10,12 @@
 // so the endpoint map has full rank at a generic non-zero control, and the Newton solve needs no
 // knowledge of the brackets beyond that; a control of only the constant term PiDelta plus small
 // deterministic pseudo-random harmonics is such a generic seed (lambda = 0 is a singular control:
-// dF/dlambda there has rank dim D only). The seed is a function of the endpoints alone, so a
+// dF/dlambda there has rank dim D only). But where the brackets are weak (a light arm on a heavy
+// spacecraft) a gap across D needs loops of area ~ gap / sigma_b, radians in size, and Newton
+// from small loops can stall long before it grows them. So a closure (the one connection a
+// search needs, e.g. from where the task controller stalled to the goal) that the first seed
+// does not connect is tried once more from the loops of the first-order bracket expansion of
+// the gap (bracketSeed). The seed is a function of the endpoints alone, so a
 // steer is a pure function of (from, to): the search may ask for the same connection twice, or in
 // reverse (a driftless path run backwards stays in the RNS), and gets the same path.
 //
@@ -50,10 +55,17 @@ class RnsSteering {
   // Connects from -> to (driven joints). False when the solve does not converge or the path is
   // longer than options.max_fine_steps steps. work += RK4 steps spent (a step of the
   // variational system counts as 1 + 2 n_a steps: two field evaluations per column of d f / d q).
+  // closure: also try the bracket-expansion seed when the first fails.
   bool steer(RnsScratch& s, const Eigen::VectorXd& from, const Eigen::VectorXd& to, SteeredPath& out,
-             std::uint64_t& work) const;
+             std::uint64_t& work, bool closure = false) const;
 
   const SteeringOptions& options() const { return options_; }
+
+  // Pure RNS (no compensators, no wheel share): sets the harmonics of lambda (columns 1..2H) to
+  // loops that move `from` by `across` (a displacement across the RNS) to first order in the
+  // brackets (rns_brackets.hpp); false where the brackets give none. steer() seeds closures with it.
+  bool bracketSeed(RnsScratch& s, const Eigen::VectorXd& from, const Eigen::VectorXd& across,
+                   Eigen::MatrixXd& lambda) const;
 
   // Endpoint of the control lambda from x0 on `steps` RK4 steps; with Z, also dF/dlambda
   // (n_a x n_a (2H+1)). With nodes, also the states and rates at the nodes.

@@ -213,7 +213,7 @@ struct Context {
       const Eigen::VectorXd end = nodes.back();
       Eigen::VectorXd target = end;
       if (!inverseKinematics(target) || target == end) return false;
-      const Connection& closure = connect(end, target);
+      const Connection& closure = connect(end, target, true);
       if (!closure.valid) return false;
       runs.push_back(closure.path);
     }
@@ -236,7 +236,7 @@ struct Context {
 
   // The connection from a to b, checked node by node (limits, collisions): a stored extension,
   // or the steering function's exact connection; cached, and served reversed for (b, a).
-  const Connection& connect(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  const Connection& connect(const Eigen::VectorXd& a, const Eigen::VectorXd& b, bool closure = false) {
     const std::string key = keyOf(a, b);
     auto it = connections.find(key);
     if (it == connections.end()) {
@@ -246,7 +246,7 @@ struct Context {
       }
       Connection c;
       ++steers;
-      if (!steering.steer(scratch, a, b, c.path, work)) {
+      if (!steering.steer(scratch, a, b, c.path, work, closure)) {
         ++steer_failures;
         c.checked = true;
       }

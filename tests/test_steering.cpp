@@ -174,6 +174,43 @@ TEST(TaskGoal, SolveNearMovesOnlyTheGoalJointsForAJointGoalAndMeetsALinkGoal) {
   EXPECT_TRUE(link_goal.satisfied(e));
 }
 
+// The seed's loops move the configuration across the distribution by the requested gap to first
+// order: the across part of the endpoint error, relative to the gap, shrinks with the gap (as
+// sqrt(gap), the loops' third-order terms over their second-order area), on servicer7, whose
+// brackets are weak (sigma_b ~ 3e-4 rad/rad^2: the loops are large for a small gap).
+TEST(RnsSteering, BracketSeedMovesAcrossTheDistributionByTheGapToFirstOrder) {
+  const Mission mission = parseMissionFile(kSource + "/missions/servicer7-reach-handle.json");
+  const MissionScene scene = loadMissionScene(mission);
+  const RobotModel& model = *scene.model;
+  const RnsSystem sys = taskSystem(model, scene, false, scene.q_start);
+  RnsScratch s(model);
+  const RnsSteering steering(sys, SteeringOptions{});
+  const int na = sys.numDriven(), nb = 2 * steering.options().harmonics + 1;
+  const Eigen::VectorXd from = sys.statePart(scene.q_start).head(na);
+  Eigen::VectorXd along;
+  Eigen::MatrixXd Pi;
+  sys.drivenField(s, from, Eigen::VectorXd::Zero(na), along, &Pi);
+  const Eigen::MatrixXd across_projector = Eigen::MatrixXd::Identity(na, na) - Pi;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    Eigen::VectorXd direction(na);
+    for (int i = 0; i < na; ++i) direction(i) = unit(rng);
+    direction = across_projector * direction;
+    direction.normalize();
+    std::vector<double> relative;
+    for (const double gap : {1e-7, 1e-9}) {
+      Eigen::MatrixXd lambda = Eigen::MatrixXd::Zero(na, nb);
+      ASSERT_TRUE(steering.bracketSeed(s, from, gap * direction, lambda));
+      EXPECT_GT(lambda.rightCols(nb - 1).norm(), 0.0);
+      const Eigen::VectorXd end = steering.integrate(s, from, lambda, 2000, nullptr, nullptr);
+      relative.push_back((across_projector * (end - from) - gap * direction).norm() / gap);
+    }
+    EXPECT_LT(relative[1], 0.1) << "trial " << trial;
+    EXPECT_LT(relative[1], 0.5 * relative[0]) << "trial " << trial;
+  }
+}
+
 TEST(RnsSteering, AssistFieldIsReactionlessForArmAndWheelsTogether) {
   const Mission mission = parseMissionFile(kSource + "/missions/servicer7-wheels-assist.json");
   const MissionScene scene = loadMissionScene(mission);
