@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <random>
 #include <sstream>
 
@@ -22,6 +23,7 @@
 #include "identify/inertial_identification.hpp"
 #include "identify/momentum_regressor.hpp"
 #include "identify/motion_record.hpp"
+#include "identify/periodic_fit.hpp"
 #include "mission/mission.hpp"
 #include "planners/mission_planner.hpp"
 #include "planners/trajectory_simulation.hpp"
@@ -464,6 +466,126 @@ TEST(Identify, ExcitationDesignLowersTheConditionNumberWithinTheLimits) {
     X_IB.translation() = s.p_IB;
     EXPECT_FALSE(inCollision(*scene.world, cws, X_IB, s.q)) << "t = " << s.t;
   }
+}
+
+TEST(IdentifyFit, HarmonicBasisDerivativeAndNoiseFreeFitAreExact) {
+  // The derivative row against central differences of the value row; a record that is a
+  // 3-harmonic series (q, dq its analytic derivative) fits back to its coefficients to rounding,
+  // with zero residual; a joint at rest is left alone.
+  const double T = 7.0, h = 1e-6;
+  for (const double t : {0.0, 1.3, 5.9}) {
+    const Eigen::RowVectorXd fd = (harmonicRow(t + h, T, 3, false) - harmonicRow(t - h, T, 3, false)) / (2 * h);
+    EXPECT_LE((harmonicRow(t, T, 3, true) - fd).norm(), 1e-8);
+  }
+  std::mt19937 rng(3);
+  const VectorXd c = randomVector(rng, 7);
+  std::vector<MotionSample> samples;
+  for (int k = 0; k <= 200; ++k) {
+    MotionSample m;
+    m.t = 0.05 * k;
+    m.q = VectorXd::Zero(2);
+    m.dq = VectorXd::Zero(2);
+    m.q(0) = harmonicRow(m.t, T, 3, false).dot(c);
+    m.dq(0) = harmonicRow(m.t, T, 3, true).dot(c);
+    m.q(1) = 0.4;  // at rest
+    samples.push_back(m);
+  }
+  const PeriodicFit fit = fitPeriodicJoints(samples, T, 3);
+  EXPECT_TRUE(fit.fitted[0]);
+  EXPECT_FALSE(fit.fitted[1]);
+  EXPECT_LE((fit.coefficients.col(0) - c).norm(), 1e-10 * c.norm());
+  EXPECT_LE(fit.q_residual_sd(0), 1e-12);
+  const std::vector<MotionSample> back = withFittedJoints(fit, samples);
+  EXPECT_EQ(back[17].q(1), 0.4);
+  EXPECT_NEAR(back[17].dq(0), samples[17].dq(0), 1e-10);
+  EXPECT_THROW(fitPeriodicJoints(samples, 0.0, 3), std::invalid_argument);
+}
+
+// Mass errors of the twin's payload over noise seeds, from the clean record of the twin's
+// 10 s design, at 1 % noise (simulate --noise's definition, addMeasurementNoise), by least
+// squares on the raw record and on the periodic fit.
+struct TwinMonteCarlo {
+  std::vector<double> raw_error, fit_error, fit_sd;
+  int fit_within = 0, fit_pairs = 0;
+};
+
+TwinMonteCarlo twinMonteCarlo(int seeds) {
+  const Mission believed = parseMissionFile(twinMission("believed"));
+  const MissionScene scene = loadMissionScene(believed);
+  const RobotModel& model = *scene.model;
+  Workspace ws(model);
+  const IdentificationProblem problem = identificationProblem(model, {*model.findFrame("payload")});
+  const IdentifiableSet set = identifiableSet(model, ws, problem);
+  ExcitationSpec spec;
+  spec.q_start = scene.q_start;
+  spec.X_IB_start = scene.X_IB_start;
+  spec.r_IG = scene.r_IG;
+  for (int j = 0; j < model.numJoints(); ++j) {
+    spec.moving.push_back(model.jointName(j).rfind("arm_", 0) == 0);
+    spec.velocity_limit.push_back(model.jointBody(j).velocity_limit);
+  }
+  spec.acceleration_limit = believed.limits.joint_acceleration_rad_s2;
+  spec.duration_s = 10.0;
+  spec.dt = 0.02;
+  spec.evaluations = 100;
+  const ExcitationDesign d = designExcitation(model, *scene.world, problem, set, spec);
+  EXPECT_TRUE(d.feasible) << d.infeasibility;
+  const Mission truth_mission = parseMissionFile(twinMission("true"));
+  const MissionScene truth = loadMissionScene(truth_mission);
+  TrajectoryFile design{d.trajectory, true, false};
+  const SimulationReport sim = simulateTrajectory(truth_mission, *truth.model, *truth.world, design, "design");
+  const RobotModel real = loadUrdfFile(std::string(RNSPLAN_SOURCE_DIR) + "/robots/servicer7-payload/servicer7-payload-true.urdf");
+  const double m_true = real.frames()[*real.findFrame("payload")].inertia.mass;
+  const InertialParameters pt = inertialParameters(real.frames()[*real.findFrame("payload")].inertia);
+  VectorXd phi_true(static_cast<Eigen::Index>(problem.columns.size()));
+  for (std::size_t k = 0; k < problem.columns.size(); ++k) phi_true(static_cast<Eigen::Index>(k)) = pt(problem.columns[k].second);
+  const VectorXd beta_true = baseParameters(set, phi_true);
+  int mass_index = -1;
+  for (int i = 0; i < set.rank; ++i)
+    if (problem.columns[static_cast<std::size_t>(set.independent[static_cast<std::size_t>(i)])].second == 0) mass_index = i;
+  EXPECT_GE(mass_index, 0);
+  TwinMonteCarlo mc;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    Trajectory noisy = sim.record;
+    addMeasurementNoise(noisy, 0.01, static_cast<std::uint32_t>(seed));
+    const std::vector<MotionSample> samples = motionSamples(TrajectoryFile{noisy, true, true});
+    const ParameterEstimate raw = estimateParameters(set, problem, stackRegressor(model, ws, problem, samples));
+    const PeriodicFit fit = fitPeriodicJoints(samples, spec.duration_s, spec.harmonics);
+    const ParameterEstimate e = estimateFromFittedRecord(model, ws, set, problem, fit, samples);
+    mc.raw_error.push_back(raw.beta(mass_index) - m_true);
+    mc.fit_error.push_back(e.beta(mass_index) - m_true);
+    mc.fit_sd.push_back(e.beta_sd(mass_index));
+    for (int i = 0; i < set.rank; ++i) {
+      mc.fit_within += std::abs(e.beta(i) - beta_true(i)) <= 3.0 * e.beta_sd(i);
+      ++mc.fit_pairs;
+    }
+  }
+  return mc;
+}
+
+TEST(IdentifyFit, PeriodicFitRemovesTheErrorsInVariablesBiasAndItsSdIsHonest) {
+  // 1 % noise on q, dq and the twist of the twin's periodic excitation. Least squares on the raw
+  // record is biased (the noise of q, dq is in the regressor): the mean mass error over the
+  // seeds lies far outside 3 sd / sqrt(N) (sd the spread the fit's estimates predict). With q, dq
+  // fitted to the excitation's harmonics the mean lies within that bound, and the reported sd
+  // (residual plus the fit's coefficient covariance) covers the errors: >= 95 % of the (seed,
+  // combination) errors within 3 sd, the spread of the mass errors within a factor 2 of the sd.
+  const int N = 50;  // the acceptance's Monte Carlo size
+  const TwinMonteCarlo mc = twinMonteCarlo(N);
+  const auto mean = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / v.size(); };
+  const double sd = mean(mc.fit_sd);
+  const double bound = 3.0 * sd / std::sqrt(static_cast<double>(N));
+  double spread = 0.0;
+  for (const double e : mc.fit_error) spread += (e - mean(mc.fit_error)) * (e - mean(mc.fit_error)) / (N - 1);
+  spread = std::sqrt(spread);
+  std::printf("[ measured ] mass error mean: raw %.4g kg, fitted %.4g kg; bound 3 sd / sqrt(%d) = %.3g kg; fitted "
+              "spread %.3g kg, predicted sd %.3g kg; %d of %d errors within 3 sd\n",
+              mean(mc.raw_error), mean(mc.fit_error), N, bound, spread, sd, mc.fit_within, mc.fit_pairs);
+  EXPECT_GT(std::abs(mean(mc.raw_error)), 3.0 * bound) << "the raw estimate must show the bias this test guards";
+  EXPECT_LE(std::abs(mean(mc.fit_error)), bound);
+  EXPECT_GE(mc.fit_within, 0.95 * mc.fit_pairs);
+  EXPECT_LT(spread, 2.0 * sd);
+  EXPECT_GT(spread, 0.5 * sd);
 }
 
 std::string readText(const std::filesystem::path& path) {

@@ -15,6 +15,7 @@
 #include "identify/excitation_design.hpp"
 #include "identify/inertial_identification.hpp"
 #include "identify/motion_record.hpp"
+#include "identify/periodic_fit.hpp"
 #include "mission/mission.hpp"
 #include "model/errors.hpp"
 #include "model/urdf_writer.hpp"
@@ -35,6 +36,7 @@ struct IdentifyOptions {
   bool design = false;
   double duration = 20.0;
   int harmonics = 3;
+  double period = 0.0;  // > 0: the record is a periodic excitation; q, dq fitted to its harmonics
   int evaluations = 300;
   std::uint32_t seed = 1;
 };
@@ -181,9 +183,16 @@ int runIdentify(const IdentifyOptions& opt) {
   Workspace ws(model);
   const IdentificationProblem problem = identificationProblem(model, frames);
   const IdentifiableSet set = identifiableSet(model, ws, problem);
-  const StackedRegressor data = stackRegressor(model, ws, problem, samples);
-  const ParameterEstimate e = estimateParameters(set, problem, data);
-  const bool excited = e.data_rank == set.rank && data.W.rows() > set.rank;
+  const bool periodic = opt.period > 0.0;
+  const std::size_t fit_samples = 2 * (2 * static_cast<std::size_t>(opt.harmonics) + 1);
+  if (periodic && samples.size() < fit_samples)
+    throw InputError(opt.record, "", std::to_string(samples.size()) + " samples cannot be fitted to " +
+                                         std::to_string(opt.harmonics) + " harmonics (need " +
+                                         std::to_string(fit_samples) + "); give fewer --harmonics or a longer record");
+  const PeriodicFit fit = periodic ? fitPeriodicJoints(samples, opt.period, opt.harmonics) : PeriodicFit{};
+  const ParameterEstimate e = periodic ? estimateFromFittedRecord(model, ws, set, problem, fit, samples)
+                                       : estimateParameters(set, problem, stackRegressor(model, ws, problem, samples));
+  const bool excited = e.data_rank == set.rank && e.rows > set.rank;
 
   const Eigen::MatrixXd covariance = parameterCovariance(set, e);
   std::vector<LinkResult> links;
@@ -216,6 +225,17 @@ int runIdentify(const IdentifyOptions& opt) {
   report["samples"] = samples.size();
   report["rows"] = e.rows;
   report["base_twist"] = file.has_base_twist ? "record" : "differentiated from the base pose";
+  if (periodic) {
+    nlohmann::json jf;
+    jf["period_s"] = fit.period_s;
+    jf["harmonics"] = fit.harmonics;
+    nlohmann::json sd = nlohmann::json::object();
+    for (int j = 0; j < model.numJoints(); ++j)
+      if (fit.fitted[static_cast<std::size_t>(j)])
+        sd[model.jointName(j)] = {{"q", fit.q_residual_sd(j)}, {"dq", fit.dq_residual_sd(j)}};
+    jf["residual_sd"] = sd;
+    report["periodic_fit"] = jf;
+  }
   report["parameters"] = problem.columns.size();
   report["identifiable"] = set.rank;
   report["data_rank"] = e.data_rank;
@@ -284,6 +304,9 @@ int runIdentify(const IdentifyOptions& opt) {
     std::printf("identify     %s: %s\n", mission.name.c_str(), opt.record.c_str());
     std::printf("             %zu samples (%d rows), base twist %s\n", samples.size(), e.rows,
                 file.has_base_twist ? "from the record" : "differentiated from the base pose");
+    if (periodic)
+      std::printf("             q, dq fitted to %d harmonics of a %.6g s period (sd include the fit's)\n", fit.harmonics,
+                  fit.period_s);
     std::printf("identifiable %d of %zu parameters (%zu only in combination, %zu without effect); regressor "
                 "condition number %.3g, residual sd %.3g\n",
                 set.rank, problem.columns.size(), not_separable.size(), no_effect.size(), e.condition_number, e.sigma);
@@ -341,7 +364,8 @@ void setupIdentify(CLI::App& app, int& exit_code) {
       "  rnsplan identify missions/digital-twin/servicer7-twin-believed.json --design -o out/d\n"
       "  rnsplan simulate missions/digital-twin/servicer7-twin-true.json out/d/trajectory.csv \\\n"
       "      --record out/record.csv --noise 0.0001\n"
-      "  rnsplan identify missions/digital-twin/servicer7-twin-believed.json out/record.csv -o out/id\n"
+      "  rnsplan identify missions/digital-twin/servicer7-twin-believed.json out/record.csv --period 20 \\\n"
+      "      -o out/id\n"
       "Exit: 0 identified; 1 not (the record does not excite every combination, or an estimate is\n"
       "not physical: the report says which); 2 invalid input; 4 DIR cannot be written.");
   sub->add_option("mission", opt->mission, "mission file (JSON, format 1): the robot and its start")->required();
@@ -350,13 +374,20 @@ void setupIdentify(CLI::App& app, int& exit_code) {
       ->delimiter(',');
   sub->add_option("-o,--output", opt->out_dir, "output folder (default out/<mission name>-identify/)");
   sub->add_flag("--json", opt->json, "print the report as JSON");
-  sub->add_flag("--design", opt->design,
+  auto* design = sub->add_flag("--design", opt->design,
                 "design the excitation instead: a Fourier joint trajectory (rest at both ends) within the limits,\n"
                 "collision-free, minimizing the regressor's condition number; writes trajectory.csv and\n"
                 "design.json into DIR (default out/<mission name>-design/)");
   sub->add_option("--duration", opt->duration, "--design: trajectory length T in s (default 20)")->check(finiteIn(1.0, 3600.0));
-  sub->add_option("--harmonics", opt->harmonics, "--design: harmonics of the Fourier series (default 3)")
+  sub->add_option("--harmonics", opt->harmonics,
+                  "harmonics of the Fourier series: of the --design, or those --period fits (default 3)")
       ->check(CLI::Range(1, 10));
+  auto* period = sub->add_option("--period", opt->period,
+                  "the record is a periodic excitation of this period in s (the --design's --duration): q and dq\n"
+                  "are fitted to its --harmonics before identification, which removes the bias their noise puts\n"
+                  "in the regressor; the sd include the fit's uncertainty (docs/identify.md)")
+      ->check(finiteIn(1e-3, 1e6));
+  period->excludes(design);
   sub->add_option("--evaluations", opt->evaluations, "--design: optimizer budget (default 300)")
       ->check(CLI::Range(1, 100000));
   sub->add_option("--seed", opt->seed, "--design: seed of the random start (default 1)");

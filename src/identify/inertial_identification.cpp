@@ -167,7 +167,7 @@ double regressorConditionNumber(const IdentifiableSet& set, const StackedRegress
 }
 
 ParameterEstimate estimateParameters(const IdentifiableSet& set, const IdentificationProblem& problem,
-                                     const StackedRegressor& data) {
+                                     const StackedRegressor& data, const NormalEquationBias& bias) {
   ParameterEstimate e;
   const int r = set.rank;
   e.rows = static_cast<int>(data.W.rows());
@@ -179,6 +179,12 @@ ParameterEstimate estimateParameters(const IdentifiableSet& set, const Identific
   const Eigen::MatrixXd R = qr.matrixR().topRows(r).triangularView<Eigen::Upper>();
   e.condition_number = conditionOfUpper(R);
   e.beta = d.cwiseInverse().asDiagonal() * qr.solve(data.y);
+  if (bias.WtW.size() > 0 && e.data_rank == r) {
+    // In the unit-norm column scaling, as the QR above.
+    const auto Dinv = d.cwiseInverse().asDiagonal();
+    const Eigen::MatrixXd N = Dinv * (W1.transpose() * W1 - bias.WtW) * Dinv;
+    e.beta = Dinv * N.ldlt().solve(Dinv * (W1.transpose() * data.y - bias.Wty));
+  }
   const Eigen::VectorXd residual = data.y - W1 * e.beta;
   const int dof = std::max(1, e.rows - r);
   e.sigma = residual.norm() / std::sqrt(static_cast<double>(dof));

@@ -35,6 +35,7 @@ namespace rnsplan {
 struct MotionSample {
   Eigen::VectorXd q, dq;
   Vector6d nu0 = Vector6d::Zero();
+  double t = 0.0;  // s, the record's time (periodic_fit.hpp needs it)
 };
 
 struct IdentificationProblem {
@@ -91,10 +92,20 @@ struct ParameterEstimate {
   double condition_number = 0.0;  // of the record's W_1 with unit-norm columns
 };
 
+// Expected noise terms of the normal equations, E[dW_1^T dW_1] and E[dW_1^T dy] (W_1's
+// columns), that bias-compensated least squares removes (periodic_fit.hpp builds them).
+struct NormalEquationBias {
+  Eigen::MatrixXd WtW;  // empty: ordinary least squares
+  Eigen::VectorXd Wty;
+};
+
 // Least squares over the record. When data_rank < set.rank the record does not excite every
-// combination: beta and beta_sd are then not meaningful (the caller refuses the record).
+// combination: beta and beta_sd are then not meaningful (the caller refuses the record). With a
+// bias, beta solves (W_1^T W_1 - bias.WtW) beta = W_1^T y - bias.Wty instead (bias-compensated
+// least squares, Stoica & Soderstrom, Int. J. Control 35(3) 1982); the covariance stays
+// sigma^2 (W_1^T W_1)^-1 (first order).
 ParameterEstimate estimateParameters(const IdentifiableSet& set, const IdentificationProblem& problem,
-                                     const StackedRegressor& data);
+                                     const StackedRegressor& data, const NormalEquationBias& bias = {});
 
 // Covariance of the problem's columns of e.phi (phi_1 = beta - K phi_2, the dependent phi_2
 // fixed at the model's values: their rows and columns are zero).

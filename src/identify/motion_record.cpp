@@ -25,7 +25,7 @@ std::vector<MotionSample> motionSamples(const TrajectoryFile& file) {
   std::vector<MotionSample> out;
   if (file.has_base_twist) {
     for (const TrajectorySample& s : S) {
-      MotionSample m{s.q, s.dq, Vector6d::Zero()};
+      MotionSample m{s.q, s.dq, Vector6d::Zero(), s.t};
       m.nu0 << s.v_B, s.w_B;
       out.push_back(std::move(m));
     }
@@ -35,7 +35,7 @@ std::vector<MotionSample> motionSamples(const TrajectoryFile& file) {
   for (std::size_t k = 1; k + 1 < S.size(); ++k) {
     const TrajectorySample &a = S[k - 1], &s = S[k], &b = S[k + 1];
     const double span = b.t - a.t;
-    MotionSample m{s.q, s.dq, Vector6d::Zero()};
+    MotionSample m{s.q, s.dq, Vector6d::Zero(), s.t};
     m.nu0.head<3>() = s.q_IB.conjugate() * (b.p_IB - a.p_IB) / span;
     m.nu0.tail<3>() = (rotationVector(s.q_IB.conjugate() * b.q_IB) - rotationVector(s.q_IB.conjugate() * a.q_IB)) / span;
     out.push_back(std::move(m));
