@@ -10,7 +10,7 @@ _rnsplan() {
   fi
   case $prev in
     -o|--output|--junit|--bench-json|--record) COMPREPLY=($(compgen -f -- "$cur")); return ;;
-    --seed|--time-limit|--dt|-j|--bench|--q|--step|--servo|--noise|--noise-seed|--unknown|--duration|--harmonics|--evaluations|--samples|--always-fraction|--never-margin) return ;;
+    --seed|--time-limit|--dt|-j|--bench|--q|--step|--servo|--noise|--noise-seed|--unknown|--duration|--harmonics|--period|--evaluations|--samples|--always-fraction|--never-margin) return ;;
   esac
   local opts
   case $cmd in
@@ -18,7 +18,7 @@ _rnsplan() {
     check) opts="--help" ;;
     inspect) opts="--q --frames --json --strict --help" ;;
     simulate) opts="--json --step --servo --record --noise --noise-seed --help" ;;
-    identify) opts="--unknown -o --output --json --design --duration --harmonics --evaluations --seed --help" ;;
+    identify) opts="--unknown -o --output --json --design --duration --harmonics --period --evaluations --seed --help" ;;
     regress) opts="-j --junit --bench --bench-json -o --help" ;;
     control) opts="-o --output --quiet --help" ;;
     collisions) opts="-o --output --samples --always-fraction --never-margin --seed --help" ;;
