@@ -1,7 +1,10 @@
 // Denoising a periodic excitation record (see periodic_fit.hpp).
 #include "identify/periodic_fit.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/QR>
+#include <array>
+#include <limits>
 #include <cmath>
 #include <stdexcept>
 
@@ -15,6 +18,9 @@ constexpr double kJointStep = 1e-6;
 // Floor of a channel's residual sd relative to its RMS: a noise-free channel fits to rounding,
 // and its weight must stay finite.
 constexpr double kResidualFloor = 1e-14;
+// Added to a sample's residual covariance, relative to its mean eigenvalue: keeps it invertible
+// when a twist component is noise-free, far below any real noise.
+constexpr double kCovarianceRegularization = 1e-9;
 
 double rms(const Eigen::VectorXd& v) { return v.size() > 0 ? v.norm() / std::sqrt(static_cast<double>(v.size())) : 0.0; }
 
@@ -96,23 +102,100 @@ std::vector<MotionSample> withFittedJoints(const PeriodicFit& fit, const std::ve
   return out;
 }
 
+namespace {
+
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+// Per sample, the lower-triangular L_k^-1 of C_k = L_k L_k^T (an identity for no whitening).
+using Whitening = std::vector<Matrix6d>;
+
+void whiten(const Whitening& white, StackedRegressor& d) {
+  for (std::size_t k = 0; k < white.size(); ++k) {
+    const Eigen::Index r = 6 * static_cast<Eigen::Index>(k);
+    d.W.middleRows<6>(r) = white[k] * d.W.middleRows<6>(r);
+    d.y.segment<6>(r) = white[k] * d.y.segment<6>(r);
+  }
+}
+
+Eigen::MatrixXd independentColumns(const IdentifiableSet& set, const Eigen::MatrixXd& W) {
+  Eigen::MatrixXd W1(W.rows(), set.rank);
+  for (int i = 0; i < set.rank; ++i) W1.col(i) = W.col(set.independent[static_cast<std::size_t>(i)]);
+  return W1;
+}
+
+// The stacked regressor of each unit twist component (no joint rates) at the samples' q: the
+// regressor is linear in the twist, W_k = W_k(q, dq, 0) + sum_i nu0_i G_ki.
+std::array<StackedRegressor, 6> unitTwistRegressors(const RobotModel& model, Workspace& ws,
+                                                   const IdentificationProblem& problem,
+                                                   const std::vector<MotionSample>& samples) {
+  std::array<StackedRegressor, 6> out;
+  for (int i = 0; i < 6; ++i) {
+    std::vector<MotionSample> unit = samples;
+    for (MotionSample& s : unit) {
+      s.dq.setZero();
+      s.nu0 = Vector6d::Unit(i);
+    }
+    out[static_cast<std::size_t>(i)] = stackRegressor(model, ws, problem, unit);
+  }
+  return out;
+}
+
+// E[dW_1^T dW_1] and E[dW_1^T dy] of white twist noise of these variances (rows as whitened).
+NormalEquationBias twistNoiseBias(const IdentifiableSet& set, const std::array<StackedRegressor, 6>& units,
+                                  const Vector6d& variance) {
+  NormalEquationBias bias;
+  bias.WtW = Eigen::MatrixXd::Zero(set.rank, set.rank);
+  bias.Wty = Eigen::VectorXd::Zero(set.rank);
+  for (int i = 0; i < 6; ++i) {
+    const StackedRegressor& g = units[static_cast<std::size_t>(i)];
+    const Eigen::MatrixXd G1 = independentColumns(set, g.W);
+    bias.WtW += variance(i) * G1.transpose() * G1;
+    bias.Wty += variance(i) * G1.transpose() * g.y;
+  }
+  return bias;
+}
+
+// L_k^-1 of the covariance the twist noise gives sample k's momentum residual,
+// C_k = A_k diag(variance) A_k^T with A_k = d mu / d nu0 = G_k phi - g_k at the estimate phi
+// (the locked-system inertia). A small multiple of the identity keeps C_k invertible when some
+// component is noise-free.
+Whitening twistWhitening(const std::array<StackedRegressor, 6>& units, const Eigen::VectorXd& phi,
+                         const Vector6d& variance) {
+  const Eigen::Index N = units[0].y.size() / 6;
+  Whitening white(static_cast<std::size_t>(N), Matrix6d::Identity());
+  if (!(variance.maxCoeff() > 0.0)) return white;  // a constant twist: nothing to weight by
+  std::array<Eigen::VectorXd, 6> response;
+  for (int i = 0; i < 6; ++i)
+    response[static_cast<std::size_t>(i)] = units[static_cast<std::size_t>(i)].W * phi - units[static_cast<std::size_t>(i)].y;
+  for (Eigen::Index k = 0; k < N; ++k) {
+    Matrix6d A;
+    for (int i = 0; i < 6; ++i) A.col(i) = response[static_cast<std::size_t>(i)].segment<6>(6 * k);
+    Matrix6d C = A * variance.asDiagonal() * A.transpose();
+    C += kCovarianceRegularization * std::max(C.trace() / 6.0, std::numeric_limits<double>::min()) * Matrix6d::Identity();
+    const Eigen::LLT<Matrix6d> llt(C);
+    white[static_cast<std::size_t>(k)] = llt.matrixL().solve(Matrix6d::Identity());
+  }
+  return white;
+}
+
+// S C S^T: the covariance the fit's coefficient errors add to the estimate e made from the
+// fitted samples (rows whitened by `white`).
 Eigen::MatrixXd fitCovariance(const RobotModel& model, Workspace& ws, const IdentifiableSet& set,
                               const IdentificationProblem& problem, const PeriodicFit& fit,
-                              const std::vector<MotionSample>& samples, const ParameterEstimate& e) {
+                              const std::vector<MotionSample>& samples, const Whitening& white,
+                              const ParameterEstimate& e) {
   const Eigen::Index N = static_cast<Eigen::Index>(samples.size());
   const Eigen::Index K = 2 * fit.harmonics + 1;
   const auto residual = [&](const std::vector<MotionSample>& s) {
-    const StackedRegressor d = stackRegressor(model, ws, problem, s);
+    StackedRegressor d = stackRegressor(model, ws, problem, s);
+    whiten(white, d);
     return Eigen::VectorXd(d.W * e.phi - d.y);  // W phi = W_1 beta (dependent columns W_2 = W_1 K)
   };
-  Eigen::MatrixXd W1(6 * N, set.rank);
-  {
-    const StackedRegressor d = stackRegressor(model, ws, problem, samples);
-    for (int i = 0; i < set.rank; ++i) W1.col(i) = d.W.col(set.independent[static_cast<std::size_t>(i)]);
-  }
-  const Eigen::VectorXd r0 = residual(samples);
-  const Eigen::MatrixXd WtW = W1.transpose() * W1;
-  const Eigen::LDLT<Eigen::MatrixXd> normal(WtW);
+  StackedRegressor d = stackRegressor(model, ws, problem, samples);
+  whiten(white, d);
+  const Eigen::MatrixXd W1 = independentColumns(set, d.W);
+  const Eigen::VectorXd r0 = d.W * e.phi - d.y;
+  const Eigen::LDLT<Eigen::MatrixXd> normal(W1.transpose() * W1);
   Eigen::MatrixXd added = Eigen::MatrixXd::Zero(set.rank, set.rank);
   for (Eigen::Index j = 0; j < fit.coefficients.cols(); ++j) {
     if (!fit.fitted[static_cast<std::size_t>(j)]) continue;
@@ -137,6 +220,8 @@ Eigen::MatrixXd fitCovariance(const RobotModel& model, Workspace& ws, const Iden
   return added;
 }
 
+}  // namespace
+
 Vector6d twistNoiseVariance(const std::vector<MotionSample>& samples) {
   Vector6d sum = Vector6d::Zero();
   if (samples.size() < 3) return sum;
@@ -145,35 +230,21 @@ Vector6d twistNoiseVariance(const std::vector<MotionSample>& samples) {
   return sum / (6.0 * static_cast<double>(samples.size() - 2));
 }
 
-NormalEquationBias twistNoiseBias(const RobotModel& model, Workspace& ws, const IdentifiableSet& set,
-                                  const IdentificationProblem& problem, const std::vector<MotionSample>& samples,
-                                  const Vector6d& variance) {
-  NormalEquationBias bias;
-  bias.WtW = Eigen::MatrixXd::Zero(set.rank, set.rank);
-  bias.Wty = Eigen::VectorXd::Zero(set.rank);
-  for (int i = 0; i < 6; ++i) {
-    std::vector<MotionSample> unit = samples;
-    for (MotionSample& s : unit) {
-      s.dq.setZero();
-      s.nu0 = Vector6d::Unit(i);
-    }
-    const StackedRegressor g = stackRegressor(model, ws, problem, unit);
-    Eigen::MatrixXd G1(g.W.rows(), set.rank);
-    for (int c = 0; c < set.rank; ++c) G1.col(c) = g.W.col(set.independent[static_cast<std::size_t>(c)]);
-    bias.WtW += variance(i) * G1.transpose() * G1;
-    bias.Wty += variance(i) * G1.transpose() * g.y;
-  }
-  return bias;
-}
-
 ParameterEstimate estimateFromFittedRecord(const RobotModel& model, Workspace& ws, const IdentifiableSet& set,
                                            const IdentificationProblem& problem, const PeriodicFit& fit,
                                            const std::vector<MotionSample>& samples) {
   const std::vector<MotionSample> fitted = withFittedJoints(fit, samples);
-  const NormalEquationBias bias = twistNoiseBias(model, ws, set, problem, fitted, twistNoiseVariance(samples));
-  ParameterEstimate e = estimateParameters(set, problem, stackRegressor(model, ws, problem, fitted), bias);
-  if (e.data_rank < set.rank) return e;
-  e.beta_cov += fitCovariance(model, ws, set, problem, fit, fitted, e);
+  const Vector6d variance = twistNoiseVariance(samples);
+  std::array<StackedRegressor, 6> units = unitTwistRegressors(model, ws, problem, fitted);
+  StackedRegressor data = stackRegressor(model, ws, problem, fitted);
+  // First pass unweighted, for the phi the weights need.
+  const ParameterEstimate first = estimateParameters(set, problem, data, twistNoiseBias(set, units, variance));
+  if (first.data_rank < set.rank) return first;
+  const Whitening white = twistWhitening(units, first.phi, variance);
+  whiten(white, data);
+  for (StackedRegressor& u : units) whiten(white, u);
+  ParameterEstimate e = estimateParameters(set, problem, data, twistNoiseBias(set, units, variance));
+  e.beta_cov += fitCovariance(model, ws, set, problem, fit, fitted, white, e);
   e.beta_sd = e.beta_cov.diagonal().cwiseSqrt();
   return e;
 }

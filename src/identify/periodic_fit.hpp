@@ -45,27 +45,22 @@ PeriodicFit fitPeriodicJoints(const std::vector<MotionSample>& samples, double p
 // The samples with q and dq of every fitted joint replaced by the series (the twist as recorded).
 std::vector<MotionSample> withFittedJoints(const PeriodicFit& fit, const std::vector<MotionSample>& samples);
 
-// The covariance S C S^T the fit's coefficient errors add to e.beta_cov (set.rank square),
-// `samples` the fitted ones the estimate e was made from.
-Eigen::MatrixXd fitCovariance(const RobotModel& model, Workspace& ws, const IdentifiableSet& set,
-                              const IdentificationProblem& problem, const PeriodicFit& fit,
-                              const std::vector<MotionSample>& samples, const ParameterEstimate& e);
-
 // Noise variance of each twist component (v_B, w_B) from second differences of the record,
 // mean((x_k+1 - 2 x_k + x_k-1)^2) / 6 (white noise of variance s^2 gives 6 s^2; a smooth signal
 // sampled finely adds little: the variate-difference method, Tintner 1940).
 Vector6d twistNoiseVariance(const std::vector<MotionSample>& samples);
 
-// The normal-equation bias of white twist noise of these variances: the regressor is linear in
-// the twist, W_k = W_k(q, dq, 0) + sum_i nu0_i G_ki, so E[dW^T dW] = sum_k,i var_i G_ki^T G_ki
-// and likewise for y (G_ki the regressor of a unit twist component i, no joint rates).
-NormalEquationBias twistNoiseBias(const RobotModel& model, Workspace& ws, const IdentifiableSet& set,
-                                  const IdentificationProblem& problem, const std::vector<MotionSample>& samples,
-                                  const Vector6d& variance);
-
-// The estimate from a periodic record: bias-compensated least squares (estimateParameters with
-// twistNoiseBias: the twist, measured, stays in the regressor) on the fitted samples, its
-// covariance (and sds) with fitCovariance added when the record excites every combination.
+// The estimate from a periodic record, in two passes on the fitted samples. The twist, measured,
+// stays in the regressor; it is linear there, W_k = W_k(q, dq, 0) + sum_i nu0_i G_ki (G_ki the
+// regressor of unit twist component i), so its white noise of variance s_i^2 (twistNoiseVariance)
+// biases the normal equations by exactly E[dW^T dW] = sum_k,i s_i^2 G_ki^T G_ki (and likewise
+// W^T y), which bias-compensated least squares removes (estimateParameters' NormalEquationBias;
+// Stoica & Soderstrom, Int. J. Control 35(3) 1982). Pass 1 unweighted; pass 2 weights each
+// sample's six rows by C_k^-1/2, C_k = A_k diag(s^2) A_k^T the covariance the twist noise gives
+// its momentum residual, A_k = d mu / d nu0 at pass 1's estimate (generalized least squares,
+// Aitken 1935, with the effective variance of noisy regressors, Orear, Am. J. Phys. 50(10) 1982).
+// The covariance is pass 2's plus S C S^T (above), rows weighted alike, when the record excites
+// every combination.
 ParameterEstimate estimateFromFittedRecord(const RobotModel& model, Workspace& ws, const IdentifiableSet& set,
                                            const IdentificationProblem& problem, const PeriodicFit& fit,
                                            const std::vector<MotionSample>& samples);
