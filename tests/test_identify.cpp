@@ -501,6 +501,23 @@ TEST(IdentifyFit, HarmonicBasisDerivativeAndNoiseFreeFitAreExact) {
   EXPECT_THROW(fitPeriodicJoints(samples, 0.0, 3), std::invalid_argument);
 }
 
+TEST(IdentifyFit, TwistNoiseVarianceFromSecondDifferences) {
+  // White noise of known sd on a smooth twist (a 0.5 Hz sine sampled at 100 Hz): the estimate
+  // is within 5 % of the sd per component (4000 samples: the sd of the estimate is ~2 %; the
+  // sine's own second differences add (w^2 dt^2)^2 / 6 of its variance, ~1e-7 relative).
+  std::mt19937 rng(9);
+  std::normal_distribution<double> normal;
+  Vector6d sd;
+  sd << 1e-3, 2e-3, 5e-4, 1e-4, 3e-4, 2e-4;
+  std::vector<MotionSample> samples(4000);
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const double t = 0.01 * static_cast<double>(k);
+    for (int i = 0; i < 6; ++i) samples[k].nu0(i) = 0.1 * std::sin(3.14159 * t + i) + sd(i) * normal(rng);
+  }
+  const Vector6d estimate = twistNoiseVariance(samples).cwiseSqrt();
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(estimate(i), sd(i), 0.05 * sd(i)) << "component " << i;
+}
+
 // Mass errors of the twin's payload over noise seeds, from the clean record of the twin's
 // 10 s design, at 1 % noise (simulate --noise's definition, addMeasurementNoise), by least
 // squares on the raw record and on the periodic fit.
@@ -633,6 +650,41 @@ TEST(IdentifyCli, TheDigitalTwinLoopRecoversThePayloadAndTheReplanIsReactionless
   const test::CliRun right = test::runCli("simulate " + truth + " " + out + "/replan/trajectory.csv --json");
   EXPECT_EQ(right.exit_code, 0) << right.output();
   EXPECT_LT(nlohmann::json::parse(right.out)["attitude_error_rad_max"].get<double>(), 1e-6);
+}
+
+TEST(IdentifyCli, PeriodicRecordIsFittedAndReportedSo) {
+  // identify --period on a noisy record of a 5 s design: the report names the fit and the twist
+  // noise it estimated (the record's twist noise is 1e-3 of the twist's RMS: the estimate within
+  // a factor 2 of it), and the payload mass lies within 4 of its sd of the true 30 kg. --period
+  // with --design is refused.
+  test::TempDir dir("identify_periodic");
+  const std::string out = dir.path().string();
+  const std::string believed = twinMission("believed");
+  ASSERT_EQ(test::runCli("identify " + believed + " --design --duration 5 -o " + out + "/d").exit_code, 0);
+  test::runCli("simulate " + twinMission("true") + " " + out + "/d/trajectory.csv --record " + out +
+               "/r.csv --noise 0.001 --noise-seed 3");
+  const test::CliRun id = test::runCli("identify " + believed + " " + out + "/r.csv --period 5 -o " + out + "/id");
+  ASSERT_EQ(id.exit_code, 0) << id.output();
+  const nlohmann::json report = nlohmann::json::parse(readText(out + "/id/identification.json"));
+  ASSERT_TRUE(report.contains("periodic_fit"));
+  EXPECT_EQ(report["periodic_fit"]["period_s"], 5.0);
+  EXPECT_EQ(report["periodic_fit"]["harmonics"], 3);
+  const Mission mission = parseMissionFile(twinMission("true"));
+  const MissionScene scene = loadMissionScene(mission);
+  const TrajectoryFile clean = readTrajectoryCsv(out + "/d/trajectory.csv", scene.model->jointNames());
+  const SimulationReport sim = simulateTrajectory(mission, *scene.model, *scene.world, clean, "design");
+  double w_ms = 0.0;
+  for (const TrajectorySample& s : sim.record.samples) w_ms += s.w_B.squaredNorm() / sim.record.samples.size();
+  const double w_sd = 1e-3 * std::sqrt(w_ms / 3.0);  // addMeasurementNoise's per-component sd
+  for (int i = 3; i < 6; ++i) {
+    const double estimated = report["periodic_fit"]["twist_noise_sd"][i].get<double>();
+    EXPECT_GT(estimated, 0.5 * w_sd);
+    EXPECT_LT(estimated, 2.0 * w_sd);
+  }
+  const nlohmann::json& link = report["links"][0];
+  EXPECT_LE(std::abs(link["mass_kg"].get<double>() - 30.0), 4.0 * link["sd"]["mass_kg"].get<double>());
+  const test::CliRun both = test::runCli("identify " + believed + " --design --period 5 -o " + out + "/x");
+  EXPECT_EQ(both.exit_code, 2) << both.output();
 }
 
 TEST(IdentifyCli, SimulatedRecordTwistIsTheDerivativeOfItsPose) {

@@ -225,6 +225,8 @@ int runIdentify(const IdentifyOptions& opt) {
   report["samples"] = samples.size();
   report["rows"] = e.rows;
   report["base_twist"] = file.has_base_twist ? "record" : "differentiated from the base pose";
+  report["estimator"] = periodic ? "q, dq fitted to the period's harmonics; bias-compensated weighted least squares"
+                                 : "least squares";
   if (periodic) {
     nlohmann::json jf;
     jf["period_s"] = fit.period_s;
@@ -234,6 +236,8 @@ int runIdentify(const IdentifyOptions& opt) {
       if (fit.fitted[static_cast<std::size_t>(j)])
         sd[model.jointName(j)] = {{"q", fit.q_residual_sd(j)}, {"dq", fit.dq_residual_sd(j)}};
     jf["residual_sd"] = sd;
+    const Vector6d twist_sd = twistNoiseVariance(samples).cwiseSqrt();
+    jf["twist_noise_sd"] = toVector(twist_sd);
     report["periodic_fit"] = jf;
   }
   report["parameters"] = problem.columns.size();
