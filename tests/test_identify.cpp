@@ -526,7 +526,8 @@ struct TwinMonteCarlo {
   int fit_within = 0, fit_pairs = 0;
 };
 
-TwinMonteCarlo twinMonteCarlo(int seeds) {
+// twist_only: the noise on the base twist alone (q, dq exact), else on every channel.
+TwinMonteCarlo twinMonteCarlo(int seeds, double relative, bool twist_only) {
   const Mission believed = parseMissionFile(twinMission("believed"));
   const MissionScene scene = loadMissionScene(believed);
   const RobotModel& model = *scene.model;
@@ -562,9 +563,22 @@ TwinMonteCarlo twinMonteCarlo(int seeds) {
     if (problem.columns[static_cast<std::size_t>(set.independent[static_cast<std::size_t>(i)])].second == 0) mass_index = i;
   EXPECT_GE(mass_index, 0);
   TwinMonteCarlo mc;
+  double v_ms = 0.0, w_ms = 0.0;  // as addMeasurementNoise measures them
+  for (const TrajectorySample& s : sim.record.samples) {
+    v_ms += s.v_B.squaredNorm() / sim.record.samples.size();
+    w_ms += s.w_B.squaredNorm() / sim.record.samples.size();
+  }
   for (int seed = 1; seed <= seeds; ++seed) {
     Trajectory noisy = sim.record;
-    addMeasurementNoise(noisy, 0.01, static_cast<std::uint32_t>(seed));
+    if (twist_only) {
+      std::mt19937 rng(static_cast<std::uint32_t>(seed));
+      for (std::size_t k = 1; k < noisy.samples.size(); ++k) {
+        noisy.samples[k].v_B += randomVector(rng, 3, relative * std::sqrt(v_ms / 3.0));
+        noisy.samples[k].w_B += randomVector(rng, 3, relative * std::sqrt(w_ms / 3.0));
+      }
+    } else {
+      addMeasurementNoise(noisy, relative, static_cast<std::uint32_t>(seed));
+    }
     const std::vector<MotionSample> samples = motionSamples(TrajectoryFile{noisy, true, true});
     const ParameterEstimate raw = estimateParameters(set, problem, stackRegressor(model, ws, problem, samples));
     const PeriodicFit fit = fitPeriodicJoints(samples, spec.duration_s, spec.harmonics);
@@ -588,7 +602,7 @@ TEST(IdentifyFit, PeriodicFitRemovesTheErrorsInVariablesBiasAndItsSdIsHonest) {
   // (residual plus the fit's coefficient covariance) covers the errors: >= 95 % of the (seed,
   // combination) errors within 3 sd, the spread of the mass errors within a factor 2 of the sd.
   const int N = 50;  // the acceptance's Monte Carlo size
-  const TwinMonteCarlo mc = twinMonteCarlo(N);
+  const TwinMonteCarlo mc = twinMonteCarlo(N, 0.01, false);
   const auto mean = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / v.size(); };
   const double sd = mean(mc.fit_sd);
   const double bound = 3.0 * sd / std::sqrt(static_cast<double>(N));
@@ -603,6 +617,23 @@ TEST(IdentifyFit, PeriodicFitRemovesTheErrorsInVariablesBiasAndItsSdIsHonest) {
   EXPECT_GE(mc.fit_within, 0.95 * mc.fit_pairs);
   EXPECT_LT(spread, 2.0 * sd);
   EXPECT_GT(spread, 0.5 * sd);
+}
+
+TEST(IdentifyFit, TwistNoiseBiasIsCompensated) {
+  // The twist stays measured in the regressor; its noise biases least squares by the square of
+  // the noise (a quarter sd per record at 1 %, too small for 50 seeds to see). At 10 % on the
+  // twist alone the uncompensated bias is several sd per record; with the compensation the mean
+  // mass error over 30 seeds lies within 3 sd / sqrt(30), and the errors within 3 sd.
+  const int N = 30;
+  const TwinMonteCarlo mc = twinMonteCarlo(N, 0.1, true);
+  const double mean = std::accumulate(mc.fit_error.begin(), mc.fit_error.end(), 0.0) / N;
+  const double sd = std::accumulate(mc.fit_sd.begin(), mc.fit_sd.end(), 0.0) / N;
+  std::printf("[ measured ] twist-only 10 %% noise: mass error mean %.4g kg (raw %.4g kg), sd %.3g kg, %d of %d "
+              "errors within 3 sd\n",
+              mean, std::accumulate(mc.raw_error.begin(), mc.raw_error.end(), 0.0) / N, sd, mc.fit_within,
+              mc.fit_pairs);
+  EXPECT_LE(std::abs(mean), 3.0 * sd / std::sqrt(static_cast<double>(N)));
+  EXPECT_GE(mc.fit_within, 0.95 * mc.fit_pairs);
 }
 
 std::string readText(const std::filesystem::path& path) {
