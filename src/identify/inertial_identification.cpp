@@ -26,12 +26,6 @@ Eigen::VectorXd columnScales(const Eigen::MatrixXd& W) {
   return d;
 }
 
-Eigen::MatrixXd selectColumns(const Eigen::MatrixXd& W, const std::vector<int>& cols) {
-  Eigen::MatrixXd out(W.rows(), static_cast<Eigen::Index>(cols.size()));
-  for (std::size_t k = 0; k < cols.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = W.col(cols[k]);
-  return out;
-}
-
 double conditionOfUpper(const Eigen::MatrixXd& R) {
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(R);
   const Eigen::VectorXd& s = svd.singularValues();
@@ -139,6 +133,12 @@ IdentifiableSet identifiableSet(const RobotModel& model, Workspace& ws, const Id
   return set;
 }
 
+Eigen::MatrixXd independentColumns(const IdentifiableSet& set, const Eigen::MatrixXd& W) {
+  Eigen::MatrixXd W1(W.rows(), set.rank);
+  for (int i = 0; i < set.rank; ++i) W1.col(i) = W.col(set.independent[static_cast<std::size_t>(i)]);
+  return W1;
+}
+
 Eigen::VectorXd baseParameters(const IdentifiableSet& set, const Eigen::VectorXd& phi) {
   Eigen::VectorXd phi1(set.rank), phi2(static_cast<Eigen::Index>(set.dependent.size()));
   for (int i = 0; i < set.rank; ++i) phi1(i) = phi(set.independent[static_cast<std::size_t>(i)]);
@@ -161,7 +161,7 @@ std::string combinationName(const IdentifiableSet& set, const IdentificationProb
 }
 
 double regressorConditionNumber(const IdentifiableSet& set, const StackedRegressor& data) {
-  const Eigen::MatrixXd W1 = selectColumns(data.W, set.independent);
+  const Eigen::MatrixXd W1 = independentColumns(set, data.W);
   const Eigen::HouseholderQR<Eigen::MatrixXd> qr(W1 * columnScales(W1).cwiseInverse().asDiagonal());
   return conditionOfUpper(qr.matrixQR().topRows(set.rank).triangularView<Eigen::Upper>());
 }
@@ -171,7 +171,7 @@ ParameterEstimate estimateParameters(const IdentifiableSet& set, const Identific
   ParameterEstimate e;
   const int r = set.rank;
   e.rows = static_cast<int>(data.W.rows());
-  const Eigen::MatrixXd W1 = selectColumns(data.W, set.independent);
+  const Eigen::MatrixXd W1 = independentColumns(set, data.W);
   const Eigen::VectorXd d = columnScales(W1);
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(W1 * d.cwiseInverse().asDiagonal());
   qr.setThreshold(kRankThreshold);

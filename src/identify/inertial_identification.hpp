@@ -75,6 +75,9 @@ struct IdentifiableSet {
 IdentifiableSet identifiableSet(const RobotModel& model, Workspace& ws, const IdentificationProblem& problem,
                                 std::uint32_t seed = 1);
 
+// W_1: the columns of phi_1 (set.independent, in order) of a stacked regressor's W.
+Eigen::MatrixXd independentColumns(const IdentifiableSet& set, const Eigen::MatrixXd& W);
+
 // beta = phi_1 + K phi_2 of a full parameter vector (problem columns).
 Eigen::VectorXd baseParameters(const IdentifiableSet& set, const Eigen::VectorXd& phi);
 

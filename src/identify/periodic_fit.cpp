@@ -1,11 +1,11 @@
-// Denoising a periodic excitation record (see periodic_fit.hpp).
+// Identification from a periodic excitation record (see periodic_fit.hpp).
 #include "identify/periodic_fit.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
 #include <array>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace rnsplan {
@@ -115,12 +115,6 @@ void whiten(const Whitening& white, StackedRegressor& d) {
     d.W.middleRows<6>(r) = white[k] * d.W.middleRows<6>(r);
     d.y.segment<6>(r) = white[k] * d.y.segment<6>(r);
   }
-}
-
-Eigen::MatrixXd independentColumns(const IdentifiableSet& set, const Eigen::MatrixXd& W) {
-  Eigen::MatrixXd W1(W.rows(), set.rank);
-  for (int i = 0; i < set.rank; ++i) W1.col(i) = W.col(set.independent[static_cast<std::size_t>(i)]);
-  return W1;
 }
 
 // The stacked regressor of each unit twist component (no joint rates) at the samples' q: the

@@ -1,5 +1,6 @@
-// Denoising the joint channels of a periodic excitation record before identification, and the
-// uncertainty that denoising leaves in the estimate.
+// Identification from a periodic excitation record without the errors-in-variables bias: the
+// joint channels denoised by a fit to the period's harmonics (and the uncertainty that leaves
+// in the estimate), the measured twist's noise compensated and weighted (estimateFromFittedRecord).
 //
 // Why: the momentum regressor is built from the measured q and dq, so their noise is in the
 // regressor itself (errors-in-variables), and ordinary least squares on Y(q_noisy, dq_noisy)
