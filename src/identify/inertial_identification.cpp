@@ -26,12 +26,6 @@ Eigen::VectorXd columnScales(const Eigen::MatrixXd& W) {
   return d;
 }
 
-Eigen::MatrixXd selectColumns(const Eigen::MatrixXd& W, const std::vector<int>& cols) {
-  Eigen::MatrixXd out(W.rows(), static_cast<Eigen::Index>(cols.size()));
-  for (std::size_t k = 0; k < cols.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = W.col(cols[k]);
-  return out;
-}
-
 double conditionOfUpper(const Eigen::MatrixXd& R) {
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(R);
   const Eigen::VectorXd& s = svd.singularValues();
@@ -139,6 +133,12 @@ IdentifiableSet identifiableSet(const RobotModel& model, Workspace& ws, const Id
   return set;
 }
 
+Eigen::MatrixXd independentColumns(const IdentifiableSet& set, const Eigen::MatrixXd& W) {
+  Eigen::MatrixXd W1(W.rows(), set.rank);
+  for (int i = 0; i < set.rank; ++i) W1.col(i) = W.col(set.independent[static_cast<std::size_t>(i)]);
+  return W1;
+}
+
 Eigen::VectorXd baseParameters(const IdentifiableSet& set, const Eigen::VectorXd& phi) {
   Eigen::VectorXd phi1(set.rank), phi2(static_cast<Eigen::Index>(set.dependent.size()));
   for (int i = 0; i < set.rank; ++i) phi1(i) = phi(set.independent[static_cast<std::size_t>(i)]);
@@ -161,17 +161,17 @@ std::string combinationName(const IdentifiableSet& set, const IdentificationProb
 }
 
 double regressorConditionNumber(const IdentifiableSet& set, const StackedRegressor& data) {
-  const Eigen::MatrixXd W1 = selectColumns(data.W, set.independent);
+  const Eigen::MatrixXd W1 = independentColumns(set, data.W);
   const Eigen::HouseholderQR<Eigen::MatrixXd> qr(W1 * columnScales(W1).cwiseInverse().asDiagonal());
   return conditionOfUpper(qr.matrixQR().topRows(set.rank).triangularView<Eigen::Upper>());
 }
 
 ParameterEstimate estimateParameters(const IdentifiableSet& set, const IdentificationProblem& problem,
-                                     const StackedRegressor& data) {
+                                     const StackedRegressor& data, const NormalEquationBias& bias) {
   ParameterEstimate e;
   const int r = set.rank;
   e.rows = static_cast<int>(data.W.rows());
-  const Eigen::MatrixXd W1 = selectColumns(data.W, set.independent);
+  const Eigen::MatrixXd W1 = independentColumns(set, data.W);
   const Eigen::VectorXd d = columnScales(W1);
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(W1 * d.cwiseInverse().asDiagonal());
   qr.setThreshold(kRankThreshold);
@@ -179,6 +179,12 @@ ParameterEstimate estimateParameters(const IdentifiableSet& set, const Identific
   const Eigen::MatrixXd R = qr.matrixR().topRows(r).triangularView<Eigen::Upper>();
   e.condition_number = conditionOfUpper(R);
   e.beta = d.cwiseInverse().asDiagonal() * qr.solve(data.y);
+  if (bias.WtW.size() > 0 && e.data_rank == r) {
+    // In the unit-norm column scaling, as the QR above.
+    const auto Dinv = d.cwiseInverse().asDiagonal();
+    const Eigen::MatrixXd N = Dinv * (W1.transpose() * W1 - bias.WtW) * Dinv;
+    e.beta = Dinv * N.ldlt().solve(Dinv * (W1.transpose() * data.y - bias.Wty));
+  }
   const Eigen::VectorXd residual = data.y - W1 * e.beta;
   const int dof = std::max(1, e.rows - r);
   e.sigma = residual.norm() / std::sqrt(static_cast<double>(dof));
