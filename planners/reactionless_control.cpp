@@ -25,67 +25,6 @@ FlexibleBaseSpec specOf(const Mission::FlexibleBase& base) {
   return spec;
 }
 
-// The controller of one run: its model (the nominal robot on the flexible base), the joint
-// roles and gains. operator() is the TorqueLaw; the last H_bc condition number is kept.
-class ReactionlessController {
- public:
-  ReactionlessController(const Mission& mission, const RobotModel& model, int k, const DrivenMotion& motion,
-                         bool compensate)
-      : mission_(mission), model_(model), ws_(model), k_(k), n_(model.numJoints() - k), motion_(motion),
-        compensate_(compensate) {
-    kp_.resize(n_);
-    for (int j = 0; j < n_; ++j) {
-      const std::string& name = model.jointName(k + j);
-      kp_(j) = mission.control->kp.at(name);
-      const auto& comp = mission.control->compensators;
-      (std::find(comp.begin(), comp.end(), name) != comp.end() ? compensating_ : driven_).push_back(j);
-    }
-  }
-
-  Eigen::VectorXd operator()(double t, const FlexibleState& x) {
-    const int N = k_ + n_;
-    Eigen::VectorXd q, dq, ddq;
-    motion_.at(t, q, dq, ddq);
-    Eigen::VectorXd qd = Eigen::VectorXd::Zero(N), dqd = Eigen::VectorXd::Zero(N), ddqd = Eigen::VectorXd::Zero(N);
-    qd.tail(n_) = q;
-    dqd.tail(n_) = dq;
-    ddqd.tail(n_) = ddq;
-    crba(model_, ws_, x.q);
-    const Eigen::VectorXd inertia = ws_.H.diagonal().tail(N);  // H_jj, for K_d
-    condition_ = 0.0;
-    if (compensate_) {
-      const Eigen::VectorXd ddq_c = compensatingAcceleration(model_, ws_, k_, x.q, dqd, ddqd, compensating_,
-                                                             mission_.control->rns_rate, &condition_);
-      for (std::size_t i = 0; i < compensating_.size(); ++i) ddqd(k_ + compensating_[i]) = ddq_c(i);
-    }
-    // (11), joint rows: feedforward by RNEA, then the PD on the joint errors.
-    Eigen::VectorXd tau = fixedRootInverseDynamics(model_, ws_, x.q, dqd, ddqd, mission_.gravity).tail(n_);
-    for (int j = 0; j < n_; ++j) {
-      const auto given = mission_.control->kd.find(model_.jointName(k_ + j));
-      const double kd = given != mission_.control->kd.end()
-                            ? given->second
-                            : 2.0 * mission_.control->damping_ratio * std::sqrt(kp_(j) * inertia(k_ + j));
-      tau(j) -= kd * (x.dq(k_ + j) - dqd(k_ + j)) + kp_(j) * (x.q(k_ + j) - qd(k_ + j));
-    }
-    return tau;
-  }
-
-  double condition() const { return condition_; }
-  const std::vector<int>& driven() const { return driven_; }
-  const std::vector<int>& compensating() const { return compensating_; }
-
- private:
-  const Mission& mission_;
-  const RobotModel& model_;
-  Workspace ws_;
-  int k_, n_;
-  const DrivenMotion& motion_;
-  Eigen::VectorXd kp_;
-  bool compensate_;
-  std::vector<int> driven_, compensating_;
-  double condition_ = 0.0;
-};
-
 double norm(const Eigen::VectorXd& v, const std::vector<int>& joints, int k, const Eigen::VectorXd& ref) {
   double s = 0.0;
   for (int j : joints) s += std::pow(v(k + j) - ref(j), 2);
@@ -94,9 +33,84 @@ double norm(const Eigen::VectorXd& v, const std::vector<int>& joints, int k, con
 
 }  // namespace
 
+ReactionlessController::ReactionlessController(const Mission& mission, const RobotModel& model, int k,
+                                               const DrivenMotion& motion, bool compensate)
+    : mission_(mission), model_(model), ws_(model), k_(k), n_(model.numJoints() - k), motion_(motion),
+      compensate_(compensate) {
+  kp_.resize(n_);
+  for (int j = 0; j < n_; ++j) {
+    const std::string& name = model.jointName(k + j);
+    kp_(j) = mission.control->kp.at(name);
+    const auto& comp = mission.control->compensators;
+    (std::find(comp.begin(), comp.end(), name) != comp.end() ? compensating_ : driven_).push_back(j);
+  }
+}
+
+double ReactionlessController::reactingWeight(double t) const {
+  if (!mission_.control->rns_feedback) return 1.0;
+  const double T = mission_.control->return_s;
+  if (t < mission_.control->motion_start_s) return 1.0;  // holding the start against the model error
+  if (!(T > 0.0)) return t < motion_.end() ? 0.0 : 1.0;
+  const double s = std::clamp((t - motion_.end()) / T, 0.0, 1.0);
+  return s * s * (3.0 - 2.0 * s);  // smoothstep: the torque and its rate stay continuous
+}
+
+Eigen::VectorXd ReactionlessController::operator()(double t, const FlexibleState& x) {
+  const int N = k_ + n_;
+  Eigen::VectorXd q, dq, ddq;
+  motion_.at(t, q, dq, ddq);
+  Eigen::VectorXd qd = Eigen::VectorXd::Zero(N), dqd = Eigen::VectorXd::Zero(N), ddqd = Eigen::VectorXd::Zero(N);
+  qd.tail(n_) = q;
+  dqd.tail(n_) = dq;
+  ddqd.tail(n_) = ddq;
+  crba(model_, ws_, x.q);
+  const Eigen::VectorXd inertia = ws_.H.diagonal().tail(N);  // H_jj, for K_d
+  Eigen::VectorXd kd(n_);
+  for (int j = 0; j < n_; ++j) {
+    const auto given = mission_.control->kd.find(model_.jointName(k_ + j));
+    kd(j) = given != mission_.control->kd.end()
+                ? given->second
+                : 2.0 * mission_.control->damping_ratio * std::sqrt(kp_(j) * inertia(k_ + j));
+  }
+  // The PD torque of joint j on its errors (the desired rate as filled in by then).
+  const auto pd = [&](int j, const Eigen::VectorXd& rate) {
+    return -kd(j) * (x.dq(k_ + j) - rate(k_ + j)) - kp_(j) * (x.q(k_ + j) - qd(k_ + j));
+  };
+  condition_ = 0.0;
+  const bool project = compensate_ && mission_.control->rns_feedback;
+  if (compensate_) {
+    // zeta_c of (7): the acceleration the compensating PD torque would give with the rest of
+    // the robot held, H_cc^-1 tau_pd; (7) keeps its reaction-null-space component and, with
+    // the weight reactingWeight(t), its minimum-norm (reacting) component.
+    const Eigen::MatrixXd H = ws_.H.bottomRightCorner(N, N);
+    const NullSpaceTerm zeta = [&](const Eigen::VectorXd& rate) {
+      const int m = static_cast<int>(compensating_.size());
+      Eigen::MatrixXd H_cc(m, m);
+      Eigen::VectorXd tau_c(m);
+      for (int a = 0; a < m; ++a) {
+        tau_c(a) = pd(compensating_[a], rate);
+        for (int b = 0; b < m; ++b) H_cc(a, b) = H(k_ + compensating_[a], k_ + compensating_[b]);
+      }
+      return Eigen::VectorXd(H_cc.ldlt().solve(tau_c));
+    };
+    const Eigen::VectorXd ddq_c = compensatingAcceleration(model_, ws_, k_, x.q, dqd, ddqd, compensating_,
+                                                           mission_.control->rns_rate, &condition_,
+                                                           project ? zeta : NullSpaceTerm(), reactingWeight(t));
+    for (std::size_t i = 0; i < compensating_.size(); ++i) ddqd(k_ + compensating_[i]) = ddq_c(i);
+  }
+  // (11), joint rows: feedforward by RNEA, then the PD on the joint errors (on the driven
+  // joints only when the compensating feedback is in the acceleration (7) already).
+  Eigen::VectorXd tau = fixedRootInverseDynamics(model_, ws_, x.q, dqd, ddqd, mission_.gravity).tail(n_);
+  for (int j : driven_) tau(j) += pd(j, dqd);
+  if (!project)
+    for (int j : compensating_) tau(j) += pd(j, dqd);
+  return tau;
+}
+
 Eigen::VectorXd compensatingAcceleration(const RobotModel& model, Workspace& ws, int k, const Eigen::VectorXd& q,
                                          Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,
-                                         const std::vector<int>& compensating, bool rns_rate, double* condition) {
+                                         const std::vector<int>& compensating, bool rns_rate, double* condition,
+                                         const NullSpaceTerm& zeta, double reacting) {
   const int N = model.numJoints();
   crba(model, ws, q);
   const Eigen::MatrixXd H_b = ws.H.block(6, 6, k, N);  // the k base rows of H in (deflection, q)
@@ -113,14 +127,17 @@ Eigen::VectorXd compensatingAcceleration(const RobotModel& model, Workspace& ws,
   const Eigen::VectorXd& s = svd.singularValues();
   if (condition)
     *condition = s(s.size() - 1) > 0.0 ? s(0) / s(s.size() - 1) : std::numeric_limits<double>::infinity();
-  // Minimum-norm least squares = H_bc^+ (...); zeta_c = 0 (no null-space term). The rate: the
+  // Minimum-norm least squares = H_bc^+ (...), plus the null-space term of zeta_c. The rate: the
   // velocity-level reaction null space of the base at rest, H_br dq_r + H_bc dq_c = 0.
   const Eigen::VectorXd dq_c = rns_rate ? Eigen::VectorXd(-svd.solve(H_b * dq_r))
                                         : Eigen::VectorXd(Eigen::VectorXd::Zero(compensating.size()));
   for (std::size_t i = 0; i < compensating.size(); ++i) dq(k + compensating[i]) = dq_c(i);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(N);
   const Eigen::VectorXd c_b = fixedRootInverseDynamics(model, ws, q, dq, zero, Eigen::Vector3d::Zero()).head(k);
-  return -svd.solve(H_b * ddq_r + c_b);
+  if (!zeta) return -svd.solve(H_b * ddq_r + c_b);
+  // -H_bc^+ a + (U - H_bc^+ H_bc) zeta_c + w H_bc^+ H_bc zeta_c = zeta_c - H_bc^+ (a + (1 - w) H_bc zeta_c).
+  const Eigen::VectorXd z = zeta(dq);
+  return z - svd.solve(H_b * ddq_r + c_b + (1.0 - reacting) * (H_bc * z));
 }
 
 DrivenMotion::DrivenMotion(const Mission& mission, const RobotModel& robot, const Eigen::VectorXd& q0)

@@ -5,7 +5,9 @@
 //   compensating acceleration (7)/(10): ddq_c^d = -H_bc^+ (H_br ddq_r^d + c_b(q, dq^d)),
 //   compensating rate: dq_c^d = -H_bc^+ H_br dq_r^d (velocity-level RNS, the rate (10) integrates to),
 //   augmented PD (11): tau = [H(q) ddq^d + c(q, dq^d) + g(q)]_joints - K_d (dq - dq^d) - K_p (q - q^d),
-// whose joint rows are (13)-(14), i.e. the torques (8)-(9) plus feedback. As on Justin, the
+// whose joint rows are (13)-(14), i.e. the torques (8)-(9) plus feedback; by default the
+// compensating joints' PD enters (7) as its null-space term instead (see ReactionlessController),
+// the decomposition of the error terms via the reaction null space of the paper's sec. VI. As on Justin, the
 // velocity terms use the desired velocities (paper sec. V) and the compensating subsystem is
 // regulated to its start configuration (q_c^d = q_c(0)). The paper asks for dq_c^d = 0 as the
 // final state; during the motion rnsplan uses the RNS rate above, so that the damping does not
@@ -17,10 +19,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "dynamics/flexible_base.hpp"
+#include "dynamics/workspace.hpp"
 #include "mission/mission.hpp"
 #include "trajectory/trajectory.hpp"
 
@@ -72,10 +76,16 @@ struct ControlExperiment {
 // velocity-level reaction null space of the base at rest, Nenchev et al. 1999), else 0. compensating: indices of the
 // compensating joints among the actuated ones (joint k + i of the model). Returns one
 // acceleration per compensating joint; *condition (if given) receives cond(H_bc).
+// zeta(dq), if given, is the arbitrary vector zeta_c of (7) (one acceleration per compensating
+// joint, evaluated with the compensating rates filled into dq); its component in the null space
+// of H_bc, (U - H_bc^+ H_bc) zeta_c, is added, which leaves the base wrench unchanged, and its
+// minimum-norm component H_bc^+ H_bc zeta_c times `reacting` (in [0, 1]), which does not.
+using NullSpaceTerm = std::function<Eigen::VectorXd(const Eigen::VectorXd& dq)>;
 Eigen::VectorXd compensatingAcceleration(const RobotModel& model, Workspace& ws, int k, const Eigen::VectorXd& q,
                                          Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,
                                          const std::vector<int>& compensating, bool rns_rate,
-                                         double* condition = nullptr);
+                                         double* condition = nullptr, const NullSpaceTerm& zeta = {},
+                                         double reacting = 0.0);
 
 // The driven subsystem's reference (n joints of `robot`, model order): the mission's third-order
 // spline of some joints (the others at their start q0), or the cubic Hermite interpolant of a
@@ -95,6 +105,43 @@ class DrivenMotion {
   std::vector<bool> compensating_;
   std::vector<std::pair<int, double>> spline_;  // joint, displacement
   std::vector<TrajectorySample> samples_;       // CSV
+};
+
+// The controller of one run: its model (the nominal robot on the flexible base, k flexible
+// coordinates first), the joint roles and gains of the mission. operator() is the TorqueLaw of
+// stepFlexible; the last H_bc condition number is kept. With control.compensating_feedback
+// "pd" the torque is (11) as written: the PD acts on every joint, and the compensating
+// subsystem's feedback reacts on the base. With "rns" (the decomposition of the error terms via
+// the reaction null space that the paper's conclusion proposes) the compensating PD torque
+// becomes the acceleration zeta_c = H_cc^-1 tau_pd of (7): while the driven subsystem moves
+// only its reaction-null-space component acts (no base reaction to first order), and after the
+// motion its reacting component is phased in over control.return_s (smoothstep), so that the
+// regulator still returns the subsystem to its start (which the null space alone cannot: the
+// reaction-null-space constraint is not integrable).
+class ReactionlessController {
+ public:
+  // compensate false: no compensating acceleration, every joint under the PD of (11).
+  ReactionlessController(const Mission& mission, const RobotModel& model, int k, const DrivenMotion& motion,
+                         bool compensate);
+  Eigen::VectorXd operator()(double t, const FlexibleState& x);  // n actuated torques
+  // The weight of zeta_c's reacting component at time t: 0 during the motion, 1 from
+  // control.return_s after its end; always 1 with the "pd" feedback.
+  double reactingWeight(double t) const;
+
+  double condition() const { return condition_; }
+  const std::vector<int>& driven() const { return driven_; }
+  const std::vector<int>& compensating() const { return compensating_; }
+
+ private:
+  const Mission& mission_;
+  const RobotModel& model_;
+  Workspace ws_;
+  int k_, n_;
+  const DrivenMotion& motion_;
+  Eigen::VectorXd kp_;
+  bool compensate_;
+  std::vector<int> driven_, compensating_;
+  double condition_ = 0.0;
 };
 
 // Link i's mass scale of the model error: 1 + e for even i, 1 - e for odd i (base first).

@@ -236,6 +236,82 @@ TEST(ReactionlessControl, TorquesAreEquationsEightAndNine) {
   for (std::size_t i = 0; i < comp.size(); ++i) EXPECT_NEAR(tau(comp[i]), tau_c(i), 1e-9 * (1.0 + tau_c.norm()));
 }
 
+// The compensating feedback of "rns" does not react on the base to first order, where the plain
+// PD of (11) does. The robot on a rigid base (the deflections held at zero, no gravity), the
+// driven arm still, the left arm started off its reference by a few degrees and left to its
+// regulator: the base wrench the support must supply (RNEA's base rows at the simulated
+// accelerations, an algorithm independent of the controller's CRBA blocks) at every sample of
+// 0.4 s. The plain PD loads the base in proportion to the error; the projected one leaves only
+// the velocity terms (the controller's c_b uses the desired rates, zero here, not the measured
+// ones), second order: halving the start error quarters the peak. Both regulators reduce the
+// error (the projected one only its null-space part).
+TEST(ReactionlessControl, ProjectedCompensatingFeedbackDoesNotReactOnTheRigidBase) {
+  JustinFixture f("justin-left-arm");
+  Mission& m = f.mission;
+  m.gravity.setZero();
+  m.control->motion = {{"right_j2", 0.0}};  // the driven arm holds its start during the "motion"
+  m.control->motion_start_s = 0.0;
+  m.control->motion_duration_s = 1.0;
+  FlexibleBaseSpec spec;
+  spec.springs = {{BaseCoordinate::Roll, 1.0, 0.0}, {BaseCoordinate::Pitch, 1.0, 0.0}};
+  const RobotModel flex = flexibleBaseModel(f.robot, spec, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  const int k = 2, n = f.robot.numJoints(), N = k + n;
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(n);
+  for (const auto& [joint, value] : m.start.joints) q0(*f.robot.findJoint(joint)) = value;
+  const DrivenMotion motion(m, f.robot, q0);
+  const Eigen::VectorXd offset = (Eigen::VectorXd(7) << 0.04, -0.06, 0.03, 0.05, -0.04, 0.06, -0.03).finished();
+
+  struct Result {
+    double peak_wrench, start_error, end_error;
+  };
+  const auto regulate = [&](bool projected, double scale) {
+    m.control->rns_feedback = projected;
+    ReactionlessController controller(m, flex, k, motion, true);
+    Workspace ws(flex);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(N);
+    // Joint accelerations of the rigid base: H_m ddq = tau - (c + g)_m, deflection rows zero.
+    const auto accel = [&](double t, const FlexibleState& x) {
+      const Eigen::VectorXd tau = controller(t, x);
+      const Eigen::MatrixXd H_m = crba(flex, ws, x.q).bottomRightCorner(n, n);
+      const Eigen::VectorXd bias = fixedRootInverseDynamics(flex, ws, x.q, x.dq, zero, m.gravity).tail(n);
+      Eigen::VectorXd ddq = zero;
+      ddq.tail(n) = H_m.ldlt().solve(tau - bias);
+      return ddq;
+    };
+    FlexibleState x{Eigen::VectorXd::Zero(N), Eigen::VectorXd::Zero(N)};
+    x.q.tail(n) = q0;
+    for (int i = 0; i < 7; ++i) x.q(k + *f.robot.findJoint("left_j" + std::to_string(i + 1))) += scale * offset(i);
+    const auto error = [&] { return (x.q.tail(n) - q0).norm(); };
+    Result r{0.0, error(), 0.0};
+    const double h = 1e-3;
+    for (int s = 0; s < 400; ++s) {
+      const double t = s * h;
+      // RK4 on (q, dq) with the deflections at rest.
+      const auto add = [](const FlexibleState& a, const FlexibleState& d, double w) {
+        return FlexibleState{a.q + w * d.q, a.dq + w * d.dq};
+      };
+      const FlexibleState k1{x.dq, accel(t, x)};
+      const FlexibleState k2{x.dq + 0.5 * h * k1.dq, accel(t + 0.5 * h, add(x, k1, 0.5 * h))};
+      const FlexibleState k3{x.dq + 0.5 * h * k2.dq, accel(t + 0.5 * h, add(x, k2, 0.5 * h))};
+      const FlexibleState k4{x.dq + h * k3.dq, accel(t + h, add(x, k3, h))};
+      x.q += h / 6.0 * (k1.q + 2.0 * k2.q + 2.0 * k3.q + k4.q);
+      x.dq += h / 6.0 * (k1.dq + 2.0 * k2.dq + 2.0 * k3.dq + k4.dq);
+      const Eigen::VectorXd ddq = accel(t + h, x);
+      r.peak_wrench = std::max(r.peak_wrench, fixedRootInverseDynamics(flex, ws, x.q, x.dq, ddq, m.gravity).head(k).norm());
+    }
+    r.end_error = error();
+    return r;
+  };
+  const Result pd = regulate(false, 1.0), pd_half = regulate(false, 0.5);
+  const Result rns = regulate(true, 1.0), rns_half = regulate(true, 0.5);
+  EXPECT_GT(pd.peak_wrench, 1.0);                   // a few N m: K_p of 30 N m/rad on errors of 0.05 rad
+  EXPECT_NEAR(pd.peak_wrench / pd_half.peak_wrench, 2.0, 0.2);  // first order in the error
+  EXPECT_LT(rns.peak_wrench, 0.1 * pd.peak_wrench);  // 5 % here: the second-order rest at 0.12 rad
+  EXPECT_NEAR(rns.peak_wrench / rns_half.peak_wrench, 4.0, 0.4);  // second order
+  EXPECT_LT(pd.end_error, 0.5 * pd.start_error);
+  EXPECT_LT(rns.end_error, 0.8 * rns.start_error);
+}
+
 // A trajectory CSV as the driven motion: the mission's spline written as samples (q, dq every
 // 5 ms) is one cubic per joint, which the CSV's cubic Hermite interpolant reproduces exactly, so
 // the experiment gives the spline's peaks. A CSV not starting at the start configuration is
@@ -334,6 +410,10 @@ TEST(ReactionlessControl, MissionKeysAreChecked) {
             std::string::npos);
   EXPECT_NE(error([](nlohmann::json& m) { m["control"]["duration_s"] = 0.5; }).find("ends before the motion"),
             std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& m) { m["control"]["compensating_feedback"] = "null"; }).find("/control/compensating_feedback"),
+            std::string::npos);
+  EXPECT_NE(error([](nlohmann::json& m) { m["control"]["return_s"] = -0.1; }).find("/control/return_s"), std::string::npos);
+  EXPECT_EQ(error([](nlohmann::json& m) { m["control"]["compensating_feedback"] = "pd"; }), "no error");
   EXPECT_NE(error([](nlohmann::json& m) { m["control"]["wobble"] = 1; }).find("unknown key \"wobble\""), std::string::npos);
   EXPECT_EQ(error([](nlohmann::json&) {}), "no error");
 }

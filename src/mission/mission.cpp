@@ -527,7 +527,8 @@ Mission::FlexibleBase parseBase(const Reader& r, const json& j, const std::strin
 }
 
 Mission::Control parseControl(const Reader& r, const json& j, const std::string& p) {
-  r.object(j, p, {"compensators", "motion", "gains", "compensating_rate", "duration_s", "step_s", "phases_s",
+  r.object(j, p, {"compensators", "motion", "gains", "compensating_rate", "compensating_feedback",
+                  "return_s", "duration_s", "step_s", "phases_s",
                   "model_error", "condition_warning"});
   Mission::Control c;
   c.compensators = r.names(r.require(j, p, "compensators", "the joints that null the base reaction"),
@@ -569,6 +570,12 @@ Mission::Control parseControl(const Reader& r, const json& j, const std::string&
   }
   if (const json* v = Reader::find(j, "compensating_rate"))
     c.rns_rate = r.choice(*v, child(p, "compensating_rate"), {"rns", "zero"}) == 0;
+  if (const json* v = Reader::find(j, "compensating_feedback"))
+    c.rns_feedback = r.choice(*v, child(p, "compensating_feedback"), {"rns", "pd"}) == 0;
+  if (const json* v = Reader::find(j, "return_s")) {
+    c.return_s = r.nonNegative(*v, child(p, "return_s"), "s (0: the reacting part at once)");
+    if (c.return_s > limits::kControlDuration.hi) r.fail(child(p, "return_s"), outOfRange(c.return_s, limits::kControlDuration));
+  }
   if (const json* v = Reader::find(j, "duration_s"))
     c.duration_s = r.inRange(*v, child(p, "duration_s"), limits::kControlDuration);
   if (c.motion_csv_path.empty() && !(c.duration_s > c.motion_start_s + c.motion_duration_s))

@@ -148,6 +148,8 @@ struct Mission {
     double damping_ratio = 0.7;             // K_d = 2 ratio sqrt(K_p H_jj(q)), > 0
     JointValues kd;                         // explicit K_d (N m s/rad) of some joints, >= 0
     bool rns_rate = true;                   // compensating desired rate: "rns" (true) or "zero"
+    bool rns_feedback = true;               // compensating feedback: "rns" (true, projected) or "pd"
+    double return_s = 0.5;                  // rns: reacting part phased in over this after the motion, >= 0
     double duration_s = 1.5;                // simulated time, > motion end
     double step_s = 5e-4;                   // RK4 step, s
     std::vector<double> phases_s;           // ends of the analysis phases, increasing; empty: the motion's middle and end
