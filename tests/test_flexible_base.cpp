@@ -367,7 +367,7 @@ TEST(ReactionlessControl, CsvMotionReproducesTheSpline) {
 }
 
 // The paper's necessary condition: cond(H_bc) along the motion, warned about above the mission's
-// bound. Set 1's torso columns give 13.5, set 2's arm alone about 1.2 (docs/justin.md).
+// bound. Set 1's torso columns give 11.3, set 2's arm alone about 1.2 (docs/justin.md).
 TEST(ReactionlessControl, BadlyConditionedCouplingIsWarnedAbout) {
   JustinFixture f("justin-left-arm-torso");
   f.mission.control->duration_s = 0.4;  // through the acceleration phase, at a 2 ms step
@@ -437,6 +437,7 @@ TEST(ControlCli, WritesTheThreeRunsAndTheRatios) {
   const double p0 = report["runs"][0]["phase_peak_reaction"][0], p1 = report["runs"][1]["phase_peak_reaction"][0];
   EXPECT_NEAR(report["reaction_ratio"].get<double>(), p1 / p0, 1e-12);
   EXPECT_LT(report["reaction_ratio"].get<double>(), 0.1);
+  EXPECT_EQ(report["compensating_feedback"], "rns");  // the default, which the mission leaves out
   for (const char* file : {"uncompensated.csv", "compensated.csv", "model-error.csv"}) {
     std::ifstream in(tmp.path() / file);
     std::string header;

@@ -57,6 +57,8 @@ nlohmann::json reportJson(const Mission& mission, const ControlExperiment& e) {
   r["damping_ratio"] = e.damping_ratio;
   r["reaction_ratio"] = finiteOrNull(e.reaction_ratio);
   r["reaction_ratio_model_error"] = finiteOrNull(e.reaction_ratio_model_error);
+  r["compensating_feedback"] = mission.control->rns_feedback ? "rns" : "pd";
+  r["compensating_rate"] = mission.control->rns_rate ? "rns" : "zero";
   r["runs"] = nlohmann::json::array();
   for (const ControlRun& run : e.runs)
     r["runs"].push_back({{"name", run.name},
