@@ -79,24 +79,33 @@ Eigen::VectorXd ReactionlessController::operator()(double t, const FlexibleState
   condition_ = 0.0;
   const bool project = compensate_ && mission_.control->rns_feedback;
   if (compensate_) {
-    // zeta_c of (7): the acceleration the compensating PD torque would give with the rest of
-    // the robot held, H_cc^-1 tau_pd; (7) keeps its reaction-null-space component and, with
-    // the weight reactingWeight(t), its minimum-norm (reacting) component.
+    // zeta_c of (7) from the compensating PD torque tau_pd: the acceleration it would give with
+    // the rest of the robot held, H_cc^-1 tau_pd. Kept: its reaction-null-space part, and its
+    // reacting part with the weight w = reactingWeight(t); while w < 1, the damping of the
+    // reacting velocity error R (dq_c - dq_c^d) (the base momentum the compensating joints should
+    // not have) stands in for the rest, since it does not oppose the compensating motion.
     const Eigen::MatrixXd H = ws_.H.bottomRightCorner(N, N);
-    const NullSpaceTerm zeta = [&](const Eigen::VectorXd& rate) {
-      const int m = static_cast<int>(compensating_.size());
+    const int m = static_cast<int>(compensating_.size());
+    const NullSpaceTerm zeta = [&](const Eigen::VectorXd& rate, const Eigen::MatrixXd& R) {
       Eigen::MatrixXd H_cc(m, m);
-      Eigen::VectorXd tau_c(m);
+      Eigen::VectorXd tau_c(m), rate_error(m), kd_c(m);
       for (int a = 0; a < m; ++a) {
-        tau_c(a) = pd(compensating_[a], rate);
-        for (int b = 0; b < m; ++b) H_cc(a, b) = H(k_ + compensating_[a], k_ + compensating_[b]);
+        const int j = compensating_[a];
+        tau_c(a) = pd(j, rate);
+        rate_error(a) = x.dq(k_ + j) - rate(k_ + j);
+        kd_c(a) = kd(j);
+        for (int b = 0; b < m; ++b) H_cc(a, b) = H(k_ + j, k_ + compensating_[b]);
       }
-      return Eigen::VectorXd(H_cc.ldlt().solve(tau_c));
+      const Eigen::LDLT<Eigen::MatrixXd> ldlt(H_cc);
+      const Eigen::VectorXd z = ldlt.solve(tau_c);
+      const Eigen::VectorXd damping = ldlt.solve(-kd_c.cwiseProduct(R * rate_error));
+      const double w = reactingWeight(t);
+      return Eigen::VectorXd(z - (1.0 - w) * (R * (z - damping)));
     };
     const Eigen::VectorXd ddq_c = compensatingAcceleration(model_, ws_, k_, x.q, dqd, ddqd, compensating_,
                                                            mission_.control->rns_rate, &condition_,
-                                                           project ? zeta : NullSpaceTerm(), reactingWeight(t));
-    for (std::size_t i = 0; i < compensating_.size(); ++i) ddqd(k_ + compensating_[i]) = ddq_c(i);
+                                                           project ? zeta : NullSpaceTerm());
+    for (int i = 0; i < m; ++i) ddqd(k_ + compensating_[i]) = ddq_c(i);
   }
   // (11), joint rows: feedforward by RNEA, then the PD on the joint errors (on the driven
   // joints only when the compensating feedback is in the acceleration (7) already).
@@ -110,7 +119,7 @@ Eigen::VectorXd ReactionlessController::operator()(double t, const FlexibleState
 Eigen::VectorXd compensatingAcceleration(const RobotModel& model, Workspace& ws, int k, const Eigen::VectorXd& q,
                                          Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,
                                          const std::vector<int>& compensating, bool rns_rate, double* condition,
-                                         const NullSpaceTerm& zeta, double reacting) {
+                                         const NullSpaceTerm& zeta) {
   const int N = model.numJoints();
   crba(model, ws, q);
   const Eigen::MatrixXd H_b = ws.H.block(6, 6, k, N);  // the k base rows of H in (deflection, q)
@@ -127,7 +136,7 @@ Eigen::VectorXd compensatingAcceleration(const RobotModel& model, Workspace& ws,
   const Eigen::VectorXd& s = svd.singularValues();
   if (condition)
     *condition = s(s.size() - 1) > 0.0 ? s(0) / s(s.size() - 1) : std::numeric_limits<double>::infinity();
-  // Minimum-norm least squares = H_bc^+ (...), plus the null-space term of zeta_c. The rate: the
+  // Minimum-norm least squares = H_bc^+ (...), plus the term of zeta_c. The rate: the
   // velocity-level reaction null space of the base at rest, H_br dq_r + H_bc dq_c = 0.
   const Eigen::VectorXd dq_c = rns_rate ? Eigen::VectorXd(-svd.solve(H_b * dq_r))
                                         : Eigen::VectorXd(Eigen::VectorXd::Zero(compensating.size()));
@@ -135,9 +144,8 @@ Eigen::VectorXd compensatingAcceleration(const RobotModel& model, Workspace& ws,
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(N);
   const Eigen::VectorXd c_b = fixedRootInverseDynamics(model, ws, q, dq, zero, Eigen::Vector3d::Zero()).head(k);
   if (!zeta) return -svd.solve(H_b * ddq_r + c_b);
-  // -H_bc^+ a + (U - H_bc^+ H_bc) zeta_c + w H_bc^+ H_bc zeta_c = zeta_c - H_bc^+ (a + (1 - w) H_bc zeta_c).
-  const Eigen::VectorXd z = zeta(dq);
-  return z - svd.solve(H_b * ddq_r + c_b + (1.0 - reacting) * (H_bc * z));
+  const Eigen::MatrixXd range = svd.solve(H_bc);  // H_bc^+ H_bc
+  return zeta(dq, range) - svd.solve(H_b * ddq_r + c_b);
 }
 
 DrivenMotion::DrivenMotion(const Mission& mission, const RobotModel& robot, const Eigen::VectorXd& q0)

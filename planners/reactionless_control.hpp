@@ -76,16 +76,15 @@ struct ControlExperiment {
 // velocity-level reaction null space of the base at rest, Nenchev et al. 1999), else 0. compensating: indices of the
 // compensating joints among the actuated ones (joint k + i of the model). Returns one
 // acceleration per compensating joint; *condition (if given) receives cond(H_bc).
-// zeta(dq), if given, is the arbitrary vector zeta_c of (7) (one acceleration per compensating
-// joint, evaluated with the compensating rates filled into dq); its component in the null space
-// of H_bc, (U - H_bc^+ H_bc) zeta_c, is added, which leaves the base wrench unchanged, and its
-// minimum-norm component H_bc^+ H_bc zeta_c times `reacting` (in [0, 1]), which does not.
-using NullSpaceTerm = std::function<Eigen::VectorXd(const Eigen::VectorXd& dq)>;
+// zeta(dq, R), if given, is added: the arbitrary term of (7), one acceleration per compensating
+// joint, evaluated with the compensating rates filled into dq; R = H_bc^+ H_bc, the projector on
+// the directions that react on the base, lets it keep its null-space part (U - R) zeta_c, which
+// leaves the base wrench unchanged, and choose what it keeps of the rest.
+using NullSpaceTerm = std::function<Eigen::VectorXd(const Eigen::VectorXd& dq, const Eigen::MatrixXd& R)>;
 Eigen::VectorXd compensatingAcceleration(const RobotModel& model, Workspace& ws, int k, const Eigen::VectorXd& q,
                                          Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,
                                          const std::vector<int>& compensating, bool rns_rate,
-                                         double* condition = nullptr, const NullSpaceTerm& zeta = {},
-                                         double reacting = 0.0);
+                                         double* condition = nullptr, const NullSpaceTerm& zeta = {});
 
 // The driven subsystem's reference (n joints of `robot`, model order): the mission's third-order
 // spline of some joints (the others at their start q0), or the cubic Hermite interpolant of a
@@ -114,10 +113,11 @@ class DrivenMotion {
 // subsystem's feedback reacts on the base. With "rns" (the decomposition of the error terms via
 // the reaction null space that the paper's conclusion proposes) the compensating PD torque
 // becomes the acceleration zeta_c = H_cc^-1 tau_pd of (7): while the driven subsystem moves
-// only its reaction-null-space component acts (no base reaction to first order), and after the
-// motion its reacting component is phased in over control.return_s (smoothstep), so that the
-// regulator still returns the subsystem to its start (which the null space alone cannot: the
-// reaction-null-space constraint is not integrable).
+// only its reaction-null-space component acts, with a damping of the reacting velocity error
+// R (dq_c - dq_c^d) (no base reaction to first order: neither opposes the compensating
+// motion), and after the motion its reacting component is phased in over control.return_s
+// (smoothstep), so that the regulator still returns the subsystem to its start (which the null
+// space alone cannot: the reaction-null-space constraint is not integrable).
 class ReactionlessController {
  public:
   // compensate false: no compensating acceleration, every joint under the PD of (11).
