@@ -116,8 +116,9 @@ class DrivenMotion {
 // only its reaction-null-space component acts, with a damping of the reacting velocity error
 // R (dq_c - dq_c^d) (no base reaction to first order: neither opposes the compensating
 // motion), and after the motion its reacting component is phased in over control.return_s
-// (smoothstep), so that the regulator still returns the subsystem to its start (which the null
-// space alone cannot: the reaction-null-space constraint is not integrable).
+// (smoothstep), so that the regulator still returns the subsystem to its start (the null-space
+// part alone reduces only the error's null-space component, and the compensation moves the
+// subsystem across it).
 class ReactionlessController {
  public:
   // compensate false: no compensating acceleration, every joint under the PD of (11).
