@@ -57,6 +57,8 @@ nlohmann::json reportJson(const Mission& mission, const ControlExperiment& e) {
   r["damping_ratio"] = e.damping_ratio;
   r["reaction_ratio"] = finiteOrNull(e.reaction_ratio);
   r["reaction_ratio_model_error"] = finiteOrNull(e.reaction_ratio_model_error);
+  r["compensating_feedback"] = mission.control->rns_feedback ? "rns" : "pd";
+  r["compensating_rate"] = mission.control->rns_rate ? "rns" : "zero";
   r["runs"] = nlohmann::json::array();
   for (const ControlRun& run : e.runs)
     r["runs"].push_back({{"name", run.name},
@@ -132,7 +134,9 @@ void setupControl(CLI::App& app, int& exit_code) {
       "/base/flexible puts the base on springs and dampers, /control names the compensating\n"
       "joints, the spline the driven joints follow and the P gains. The controller gives the\n"
       "compensating joints the acceleration that nulls the base reaction of its model and adds\n"
-      "an augmented PD (the compensating joints are regulated back to their start). Three runs\n"
+      "an augmented PD (the compensating joints are regulated back to their start; by default\n"
+      "their PD acts through the reaction null space while the driven joints move and returns\n"
+      "them over /control/return_s afterwards, /control/compensating_feedback). Three runs\n"
       "are simulated from rest at the springs' static deflection: uncompensated (PD and\n"
       "feedforward of the driven motion only), compensated, and compensated with the link masses\n"
       "of the simulated robot off by +-/control/model_error/mass_fraction. Writes\n"
