@@ -17,6 +17,7 @@
 #include "dynamics/rns.hpp"
 #include "model/errors.hpp"
 #include "model/urdf_loader.hpp"
+#include "trajectory/sample_interpolation.hpp"
 #include "trajectory/sample_limits.hpp"
 #include "trajectory/time_parametrization.hpp"
 #include "trajectory/export.hpp"
@@ -45,14 +46,16 @@ constexpr std::uint64_t kSteeredWorkBudget = 2000000;
 // arm's own null-space motion is ten times cheaper than handing the same share of reaction to
 // the wheels, so the wheels take only what the arm would need loops for.
 constexpr double kAssistWheelShare = 0.1;
-// Longest RK4 step of the attitude measured over the written samples, s (output.dt = 0.01 s
-// gives one step per interval; the measure then agrees with `simulate` to ~1e-10 rad).
-constexpr double kMeasureStep = 0.01;
+// Longest RK4 step of the attitude measured over the written samples, s: ten steps per interval
+// at output.dt = 0.01 s. With one (0.01 s) the quintic interpolant's attitude came out up to
+// 25 % high (planar3-reach 8.6e-8 rad against 6.9e-8 at 1 ms, the cubic's figure before).
+constexpr double kMeasureStep = 0.001;
 // Halvings of a sample interval at most when its clearance bound falls below the padding
 // (2^6 = 64 checks per interval at worst, in the few intervals that come that close).
 constexpr int kClearanceHalvings = 6;
 // Uniform slowdowns by half at most of a task whose samples' interpolation leaves its
-// reactionless path (the fourth is 16 times slower, its cubic's departure 256 times smaller or more).
+// reactionless path or exceeds a jerk limit the mission sets (the fourth is 16 times slower,
+// the interpolant's departure 256 times smaller or more, its jerk 256 times or more).
 constexpr int kSlowdowns = 4;
 // Allowance of the limit checks on the written samples, as `simulate` allows the CSV's
 // 12-digit rounding (planners/trajectory_simulation.cpp).
@@ -98,35 +101,6 @@ std::string goalErrorText(const GoalErrors& e) {
   add("orientation", e.orientation_rad, "rad");
   add("joint", e.joint_rad, "rad");
   return text.empty() ? "no error" : text;
-}
-
-// Largest |f| on [0, 1] of a quadratic given at 0, 1/2 and 1, per component (exact: the ends
-// and the vertex when it lies inside).
-Eigen::VectorXd maxAbsQuadratic(const Eigen::VectorXd& f0, const Eigen::VectorXd& f1, const Eigen::VectorXd& f2) {
-  Eigen::VectorXd m = f0.cwiseAbs().cwiseMax(f2.cwiseAbs());
-  for (Eigen::Index j = 0; j < m.size(); ++j) {
-    const double A = 2.0 * (f2(j) - 2.0 * f1(j) + f0(j)), B = 4.0 * f1(j) - 3.0 * f0(j) - f2(j);
-    const double u = A != 0.0 ? -B / (2.0 * A) : -1.0;
-    if (u > 0.0 && u < 1.0) m(j) = std::max(m(j), std::abs(f0(j) + B * u + A * u * u));
-  }
-  return m;
-}
-
-// The cubic Hermite interpolant of the samples (q, dq) on the interval [t_i-1, t_i], i >= 1.
-PathPiece sampleInterval(const std::vector<TrajectorySample>& S, std::size_t i) {
-  PathPiece interval;
-  interval.ds = S[i].t - S[i - 1].t;
-  interval.q = {S[i - 1].q, S[i].q};
-  interval.tangent = {S[i - 1].dq, S[i].dq};
-  return interval;
-}
-
-// Joint positions of the samples' cubic interpolant at time t (the last sample's after it).
-Eigen::VectorXd sampledPosition(const std::vector<TrajectorySample>& S, double t) {
-  std::size_t i = 1;
-  while (i + 1 < S.size() && S[i].t < t) ++i;
-  if (S.size() < 2 || t >= S.back().t) return S.back().q;
-  return sampleInterval(S, i).at(std::clamp(t - S[i - 1].t, 0.0, S[i].t - S[i - 1].t));
 }
 
 struct TimedTaskPiece {
@@ -412,9 +386,10 @@ void checkGoalsReachable(const Mission& mission, const MissionScene& scene) {
 
 // Samples the timed pieces at output.dt and verifies them, task by task, as `simulate` reading
 // them would (fills the samples, the measurements and the tasks' verdicts of plan). Returns the
-// tasks that fail because the cubic interpolation between their samples leaves the reactionless
-// path by more than the attitude tolerance, the one failure a slower timing of the same path
-// removes (slowdowns: how often each task has been slowed by half).
+// tasks that fail for what a slower timing of the same path removes: the interpolation between
+// their samples leaves the reactionless path by more than the attitude tolerance, or their
+// jerk exceeds a limits.joint_jerk_rad_s3 the mission sets (slowdowns: how often each task has
+// been slowed by half).
 std::vector<std::size_t> sampleAndVerify(const Mission& mission, const MissionScene& scene,
                                          const std::vector<TimedTaskPiece>& timed,
                                          const std::vector<std::unique_ptr<TaskGoal>>& goals,
@@ -441,10 +416,10 @@ std::vector<std::size_t> sampleAndVerify(const Mission& mission, const MissionSc
     while (piece + 1 < timed.size() && s.t >= timed[piece + 1].start) ++piece;
     if (timed.empty()) {
       s.q = scene.q_start;
-      s.dq = Eigen::VectorXd::Zero(n);
+      s.dq = s.ddq = Eigen::VectorXd::Zero(n);
     } else {
       const TimedTaskPiece& tp = timed[piece];
-      tp.timed.evaluate(s.t - tp.start, s.q, s.dq);
+      tp.timed.evaluate(s.t - tp.start, s.q, s.dq, s.ddq);
       tp.system->couplingMaps(scratch, s.q);
       const Eigen::VectorXd dq_a = scratch.P * tp.system->statePart(s.dq).head(tp.system->numDriven());
       s.dq = tp.system->fullRates(tp.system->stateRates(scratch, dq_a));
@@ -452,29 +427,27 @@ std::vector<std::size_t> sampleAndVerify(const Mission& mission, const MissionSc
     plan.trajectory.samples.push_back(std::move(s));
   }
 
-  // The plan's own attitude integration over the written samples (C1 Hermite in time between
-  // samples, RK4 steps of at most kMeasureStep, the error taken after every step, so a coarse
-  // output.dt shows what happens between samples), then the base position from the fixed CoM,
-  // and the clearance of every sample.
+  // The plan's own attitude integration over the written samples (along their C2 interpolant,
+  // the one `simulate` follows: trajectory/sample_interpolation.hpp; RK4 steps of at most
+  // kMeasureStep, the error taken after every step, so a coarse output.dt shows what happens
+  // between samples), then the base position from the fixed CoM, and the clearance of every
+  // sample.
   const std::vector<TrajectorySample>& S = plan.trajectory.samples;
+  const SampleInterpolant motion(S);
   const int substeps = std::max(1, static_cast<int>(std::ceil(dt / kMeasureStep - 1e-9)));
   Eigen::Quaterniond att = held;
   plan.clearance_m_min = INFINITY;
   std::vector<double> sample_clearance(plan.trajectory.samples.size());
   std::vector<double> interval_attitude_error(plan.trajectory.samples.size(), 0.0);  // over (t_i-1, t_i]
+  Eigen::VectorXd ddq_unused;
   for (std::size_t i = 0; i < plan.trajectory.samples.size(); ++i) {
     TrajectorySample& s = plan.trajectory.samples[i];
     if (i > 0) {
-      const TrajectorySample& p = plan.trajectory.samples[i - 1];
-      PathPiece interval;
-      interval.ds = dt;
-      interval.q = {p.q, s.q};
-      interval.tangent = {p.dq, s.dq};
-      const double h = dt / substeps;
+      const double t0 = plan.trajectory.samples[i - 1].t, h = (s.t - t0) / substeps;
       for (int k = 0; k < substeps; ++k) {
         att = integrateBaseAttitude(
-            model, ws, [&](double x, Eigen::VectorXd& qs, Eigen::VectorXd& dqs) { qs = interval.at(x), dqs = interval.slope(x); },
-            k * h, (k + 1) * h, 1, att);
+            model, ws, [&](double t, Eigen::VectorXd& qs, Eigen::VectorXd& dqs) { motion.evaluate(i, t, qs, dqs, ddq_unused); },
+            t0 + k * h, t0 + (k + 1) * h, 1, att);
         interval_attitude_error[i] = std::max(interval_attitude_error[i], rotationAngle(held, att));
       }
     }
@@ -493,24 +466,23 @@ std::vector<std::size_t> sampleAndVerify(const Mission& mission, const MissionSc
 
   // Clearance over the sample interval (t_i-1, t_i]: the distance of two bodies changes no
   // faster than the points of the robot move, at most pointSpeedBound (RnsSystem; the same for
-  // every task's system: wheels, which spin in place, count 0) of the largest joint rates of the
-  // interval's cubic, so between two checks c_a, c_b a displacement bound d leaves at least
-  // (c_a + c_b - d) / 2. Where that is below the padding the interval is halved, with a check at
-  // the new point, up to kClearanceHalvings times; the lower bound is returned.
+  // every task's system: wheels, which spin in place, count 0) of a bound on the joint rates of
+  // the interpolant there (SampleInterpolant::rateBound), so between two checks c_a, c_b a
+  // displacement bound d leaves at least (c_a + c_b - d) / 2. Where that is below the padding
+  // the interval is halved, with a check at the new point, up to kClearanceHalvings times; the
+  // lower bound is returned.
   const auto intervalClearance = [&](std::size_t i) {
     if (timed.empty() || !std::isfinite(sample_clearance[i])) return sample_clearance[i];
     const RnsSystem& sys = *timed.front().system;
-    const PathPiece cubic = sampleInterval(S, i);
     const Eigen::Quaterniond att_mid = S[i - 1].q_IB.slerp(0.5, S[i].q_IB);
-    std::function<double(double, double, double, double, int)> bound = [&](double u0, double u1, double c0, double c1,
+    Eigen::VectorXd qm, dqm, ddqm;
+    std::function<double(double, double, double, double, int)> bound = [&](double t0, double t1, double c0, double c1,
                                                                             int halvings) {
-      const double h = cubic.ds;
-      const Eigen::VectorXd rate = maxAbsQuadratic(cubic.slope(u0 * h), cubic.slope(0.5 * (u0 + u1) * h), cubic.slope(u1 * h));
-      const double d = sys.pointSpeedBound(sys.statePart(rate)) * (u1 - u0) * h;
+      const double d = sys.pointSpeedBound(sys.statePart(motion.rateBound(i, t0, t1))) * (t1 - t0);
       const double low = std::min({c0, c1, 0.5 * (c0 + c1 - d)});
       if (low >= padding || halvings == 0) return low;
-      const double um = 0.5 * (u0 + u1);
-      const Eigen::VectorXd qm = cubic.at(um * h);
+      const double tm = 0.5 * (t0 + t1);
+      motion.evaluate(i, tm, qm, dqm, ddqm);
       forwardKinematics(model, ws, qm);
       compositeInertias(model, ws);
       Eigen::Isometry3d X_IB = Eigen::Isometry3d::Identity();
@@ -518,9 +490,9 @@ std::vector<std::size_t> sampleAndVerify(const Mission& mission, const MissionSc
       X_IB.translation() = basePositionForCom(ws, X_IB.linear(), scene.r_IG);
       ClearanceResult cr;
       const double cm = clearance(*scene.world, cws, X_IB, qm, ClearanceRequest{}, cr);
-      return std::min(bound(u0, um, c0, cm, halvings - 1), bound(um, u1, cm, c1, halvings - 1));
+      return std::min(bound(t0, tm, c0, cm, halvings - 1), bound(tm, t1, cm, c1, halvings - 1));
     };
-    return bound(0.0, 1.0, sample_clearance[i - 1], sample_clearance[i], kClearanceHalvings);
+    return bound(S[i - 1].t, S[i].t, sample_clearance[i - 1], sample_clearance[i], kClearanceHalvings);
   };
 
   // Verification of the written samples, task by task: "solved" is what `simulate` reading
@@ -561,9 +533,9 @@ std::vector<std::size_t> sampleAndVerify(const Mission& mission, const MissionSc
       plan.solved = false;
       r.reason = "the written samples " + std::move(reason);
     };
-    const SampleLimits limits_here = measureSampleLimits(model, ws, spec, S, first, end);
+    const SampleLimits limits_here = measureSampleLimits(model, ws, spec, motion, first, end);
     all_limits.merge(limits_here);
-    const Eigen::VectorXd q_end = sampledPosition(S, r.end_s);
+    const Eigen::VectorXd q_end = motion.position(r.end_s);
     r.goal_errors = goals[t]->errors(ws, q_end);
     const LimitPeak* exceeded = nullptr;
     std::string what;
@@ -571,15 +543,16 @@ std::vector<std::size_t> sampleAndVerify(const Mission& mission, const MissionSc
                                      std::pair{&limits_here.acceleration_fraction, "acceleration"},
                                      std::pair{&limits_here.effort_fraction, "effort"}})
       if (!exceeded && peak->value > 1.0 + kLimitSlack) exceeded = peak, what = name;
+    const bool jerk_exceeded = mission.limits.jerk_explicit && limits_here.jerk_fraction.value > 1.0 + kLimitSlack;
+    const std::string slower =
+        slowdowns[t] ? " even timed " + std::to_string(1 << slowdowns[t]) + " times slower than the limits allow" : "";
     // The written samples are the product: where their interpolation leaves the null space by
     // more than the tolerance (a coarse output.dt), the task is not solved.
     if (r.attitude_error_rad > tolerance) {
       slow.push_back(t);
       fail("turn the base by " + shortNumber(r.attitude_error_rad) + " rad, more than reaction.attitude_tolerance_rad " +
-           shortNumber(tolerance) + ": the cubic interpolation between samples " + shortNumber(dt) +
-           " s apart departs from the reactionless path" +
-           (slowdowns[t] ? " even timed " + std::to_string(1 << slowdowns[t]) + " times slower than the limits allow" : "") +
-           "; use a smaller output.dt");
+           shortNumber(tolerance) + ": the interpolation between samples " + shortNumber(dt) +
+           " s apart departs from the reactionless path" + slower + "; use a smaller output.dt");
     } else if (!goals[t]->satisfied(r.goal_errors))
       fail("miss the goal at the task's end (" + goalErrorText(r.goal_errors) + ")");
     else if (clearance_bound < padding)
@@ -591,6 +564,14 @@ std::vector<std::size_t> sampleAndVerify(const Mission& mission, const MissionSc
     else if (exceeded)
       fail("exceed the " + what + " limit of joint \"" + model.jointName(exceeded->joint) + "\" (" +
            shortNumber(exceeded->value) + " of it)");
+    else if (jerk_exceeded) {
+      // The acceleration steps at the nodes of the C1 path, which the interpolant spreads over
+      // a sample interval, fall with the square of a uniform slowdown.
+      slow.push_back(t);
+      fail("exceed limits.joint_jerk_rad_s3 " + shortNumber(mission.limits.joint_jerk_rad_s3) + " rad/s^3 at joint \"" +
+           model.jointName(limits_here.jerk_fraction.joint) + "\" (" + shortNumber(limits_here.jerk_fraction.value) +
+           " of it)" + slower + "; raise limits.joint_jerk_rad_s3");
+    }
     plan.task_position_error_m_max = std::max(plan.task_position_error_m_max, r.goal_errors.position_m);
     plan.task_orientation_error_rad_max = std::max(plan.task_orientation_error_rad_max, r.goal_errors.orientation_rad);
     plan.task_joint_error_rad_max = std::max(plan.task_joint_error_rad_max, r.goal_errors.joint_rad);
@@ -772,11 +753,13 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
   }
 
   // Sampling and verification. A task that fails only because its samples are too far apart
-  // along the path for their interpolation to stay reactionless is timed again at half the
-  // speed (velocity / 2, acceleration / 4, jerk / 8 of each limit: the same path, slowed
-  // uniformly), at most kSlowdowns times and while the samples stay within the output bound:
-  // the cubic's departure from the path falls at least with the square of the path length
-  // between samples.
+  // along the path for their interpolation to stay reactionless, or because their jerk
+  // exceeds a jerk limit the mission sets, is timed again at half the speed (velocity / 2,
+  // acceleration / 4, jerk / 8 of each limit: the same path, slowed uniformly), at most
+  // kSlowdowns times and while the samples stay within the output bound: the interpolant's
+  // departure from the path falls at least with the square of the path length between
+  // samples, and its jerk at least with the square of the speed (the acceleration steps at the
+  // path's nodes scale with s_dot^2, the rest of the jerk with s_dot^3).
   MissionPlan planned = plan;
   std::vector<int> slowdowns(mission.tasks.size(), 0);
   for (;;) {
@@ -811,19 +794,22 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
     planned.tasks = std::move(tasks);
   }
 
+  // The wheel schedule: torques from the inverse dynamics at the samples, as report.json's
+  // wheel_torque_fraction_max measures them (sampleJointForces).
   const std::vector<TrajectorySample>& S = plan.trajectory.samples;
   if (!scene.wheels.empty()) {
     WheelSchedule w;
     for (int j : scene.wheels) w.wheels.push_back(model.jointName(j));
+    const SampleInterpolant motion(S);
+    Eigen::VectorXd tau;
     for (std::size_t i = 0; i < S.size(); ++i) {
-      const std::size_t a = i > 0 ? i - 1 : i, b = i + 1 < S.size() ? i + 1 : i;
+      sampleJointForces(model, timing_ws, motion, i, tau);
       Eigen::VectorXd speed(scene.wheels.size()), momentum(scene.wheels.size()), torque(scene.wheels.size());
       for (std::size_t k = 0; k < scene.wheels.size(); ++k) {
         const int j = scene.wheels[k];
-        const double I = rotorInertia(model, j);
         speed(k) = S[i].dq(j);
-        momentum(k) = I * speed(k);
-        torque(k) = b > a ? I * (S[b].dq(j) - S[a].dq(j)) / (S[b].t - S[a].t) : 0.0;
+        momentum(k) = rotorInertia(model, j) * speed(k);
+        torque(k) = tau(j);
       }
       plan.wheel_momentum_max = std::max(plan.wheel_momentum_max, momentum.cwiseAbs().maxCoeff());
       if (i + 1 == S.size()) plan.wheel_momentum_final = momentum.cwiseAbs().maxCoeff();
@@ -881,6 +867,8 @@ nlohmann::json reportJson(const Mission& mission, const MissionPlan& plan) {
                                    std::pair{"wheel_torque", &l.wheel_torque_fraction}})
     fractions[name] = {{"fraction", peak->value},
                        {"joint", peak->joint >= 0 ? nlohmann::json(plan.trajectory.joint_names[peak->joint]) : nlohmann::json(nullptr)}};
+  // The jerk is a check only where the mission sets limits.joint_jerk_rad_s3.
+  fractions["jerk"]["enforced"] = mission.limits.jerk_explicit;
   j["limit_fractions"] = fractions;
   j["task_position_error_m_max"] = plan.task_position_error_m_max;
   j["task_orientation_error_rad_max"] = plan.task_orientation_error_rad_max;

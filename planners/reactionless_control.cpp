@@ -128,19 +128,21 @@ DrivenMotion::DrivenMotion(const Mission& mission, const RobotModel& robot, cons
   for (const std::string& name : control_.compensators) compensating_[*robot.findJoint(name)] = true;
   for (const auto& [name, delta] : control_.motion) spline_.emplace_back(*robot.findJoint(name), delta);
   if (control_.motion_csv_path.empty()) return;
-  samples_ = readTrajectoryCsv(control_.motion_csv_path, robot.jointNames()).trajectory.samples;
+  samples_ = std::make_shared<const std::vector<TrajectorySample>>(
+      readTrajectoryCsv(control_.motion_csv_path, robot.jointNames()).trajectory.samples);
+  csv_motion_ = std::make_shared<const SampleInterpolant>(*samples_);
   for (int j = 0; j < robot.numJoints(); ++j)
-    if (!compensating_[j] && std::abs(samples_.front().q(j) - q0(j)) > 1e-6)
+    if (!compensating_[j] && std::abs(samples_->front().q(j) - q0(j)) > 1e-6)
       throw InputError(mission.source, "/control/motion/csv",
-                       "the CSV starts joint \"" + robot.jointName(j) + "\" at " + shortNumber(samples_.front().q(j)) +
+                       "the CSV starts joint \"" + robot.jointName(j) + "\" at " + shortNumber(samples_->front().q(j)) +
                            ", the mission at " + shortNumber(q0(j)) + " (/start/joints): a driven joint would jump");
   if (!(control_.duration_s > end()))
     throw InputError(mission.source, "/control/duration_s", controlTooShort(control_.duration_s, end()));
 }
 
 double DrivenMotion::end() const {
-  if (samples_.empty()) return control_.motion_start_s + control_.motion_duration_s;
-  return control_.motion_start_s + samples_.back().t - samples_.front().t;
+  if (!samples_) return control_.motion_start_s + control_.motion_duration_s;
+  return control_.motion_start_s + samples_->back().t - samples_->front().t;
 }
 
 void DrivenMotion::at(double t, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) const {
@@ -148,7 +150,7 @@ void DrivenMotion::at(double t, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::
   q = q0_;
   dq = Eigen::VectorXd::Zero(n);
   ddq = Eigen::VectorXd::Zero(n);
-  if (samples_.empty()) {
+  if (!samples_) {
     const double T = control_.motion_duration_s;
     const double s = std::clamp((t - control_.motion_start_s) / T, 0.0, 1.0);
     const bool moving = s > 0.0 && s < 1.0;
@@ -162,17 +164,16 @@ void DrivenMotion::at(double t, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::
     }
     return;
   }
-  const double tc = t - control_.motion_start_s + samples_.front().t;
+  const std::vector<TrajectorySample>& S = *samples_;
+  const double tc = t - control_.motion_start_s + S.front().t;
   Eigen::VectorXd qc, dqc, ddqc;
-  if (tc <= samples_.front().t || tc >= samples_.back().t) {
-    const TrajectorySample& s = tc <= samples_.front().t ? samples_.front() : samples_.back();
+  if (tc <= S.front().t || tc >= S.back().t) {
+    const TrajectorySample& s = tc <= S.front().t ? S.front() : S.back();
     qc = s.q;
     dqc = s.dq;
     ddqc = Eigen::VectorXd::Zero(n);
   } else {
-    const auto b = std::upper_bound(samples_.begin(), samples_.end(), tc,
-                                    [](double v, const TrajectorySample& s) { return v < s.t; });
-    hermite(*(b - 1), *b, tc, qc, dqc, ddqc);
+    csv_motion_->evaluate(csv_motion_->intervalAt(tc), tc, qc, dqc, ddqc);
   }
   for (int j = 0; j < n; ++j)
     if (!compensating_[j]) q(j) = qc(j), dq(j) = dqc(j), ddq(j) = ddqc(j);

@@ -17,11 +17,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "dynamics/flexible_base.hpp"
 #include "mission/mission.hpp"
+#include "trajectory/sample_interpolation.hpp"
 #include "trajectory/trajectory.hpp"
 
 namespace rnsplan {
@@ -78,9 +80,9 @@ Eigen::VectorXd compensatingAcceleration(const RobotModel& model, Workspace& ws,
                                          double* condition = nullptr);
 
 // The driven subsystem's reference (n joints of `robot`, model order): the mission's third-order
-// spline of some joints (the others at their start q0), or the cubic Hermite interpolant of a
-// trajectory CSV's q and dq (every driven joint; before its first sample and after its last it
-// holds them). The compensating joints stay at q0.
+// spline of some joints (the others at their start q0), or the C2 interpolant of a trajectory
+// CSV's q and dq (trajectory/sample_interpolation.hpp, the one `simulate` follows; every driven
+// joint; before its first sample and after its last it holds them). The compensating joints stay at q0.
 class DrivenMotion {
  public:
   // Reads the CSV, if the mission names one: it needs the columns of every joint of `robot`, and
@@ -94,7 +96,9 @@ class DrivenMotion {
   Eigen::VectorXd q0_;
   std::vector<bool> compensating_;
   std::vector<std::pair<int, double>> spline_;  // joint, displacement
-  std::vector<TrajectorySample> samples_;       // CSV
+  // The CSV's samples and the motion between them (on the heap: the interpolant refers to them).
+  std::shared_ptr<const std::vector<TrajectorySample>> samples_;
+  std::shared_ptr<const SampleInterpolant> csv_motion_;
 };
 
 // Link i's mass scale of the model error: 1 + e for even i, 1 - e for odd i (base first).

@@ -1,4 +1,4 @@
-// Trajectory simulation: inverse dynamics along the samples' Hermite interpolant, RK4 forward
+// Trajectory simulation: inverse dynamics along the samples' C2 interpolant, RK4 forward
 // dynamics under the resulting torques, measurement (see trajectory_simulation.hpp).
 #include "planners/trajectory_simulation.hpp"
 
@@ -54,7 +54,8 @@ class Simulator {
  public:
   Simulator(const Mission& mission, const RobotModel& model, const CollisionWorld& world, const TrajectoryFile& file,
             const SimulationOptions& options)
-      : mission_(mission), model_(model), world_(world), file_(file), options_(options), ws_(model), cws_(world),
+      : mission_(mission), model_(model), world_(world), file_(file), motion_(file.trajectory.samples),
+        options_(options), ws_(model), cws_(world),
         zero_(Eigen::VectorXd::Zero(model.numJoints())), is_wheel_(model.numJoints(), false) {
     for (const std::string& name : mission.robot.reaction_wheels) {
       wheels_.push_back(*model.findJoint(name));  // validated with the mission
@@ -65,7 +66,7 @@ class Simulator {
   SimulationReport run(const FreeFloatingState& start);
 
  private:
-  void step(const TrajectorySample& a, const TrajectorySample& b, double t, double h);
+  void step(std::size_t interval, double t, double h);
   void measureSample(const TrajectorySample& s);
   void measureSampleLimits();
   void evaluateTask(std::size_t task, double t);
@@ -75,6 +76,7 @@ class Simulator {
   const RobotModel& model_;
   const CollisionWorld& world_;
   const TrajectoryFile& file_;
+  const SampleInterpolant motion_;  // the motion between the file's samples
   SimulationOptions options_;
   Workspace ws_;
   CollisionWorkspace cws_;
@@ -89,8 +91,8 @@ class Simulator {
   SimulationReport r_;
 };
 
-void Simulator::step(const TrajectorySample& a, const TrajectorySample& b, double t, double h) {
-  hermite(a, b, t + 0.5 * h, q_ref_, dq_ref_, ddq_ref_);
+void Simulator::step(std::size_t interval, double t, double h) {
+  motion_.evaluate(interval, t + 0.5 * h, q_ref_, dq_ref_, ddq_ref_);
   zeroMomentumInverseDynamics(model_, ws_, q_ref_, dq_ref_, ddq_ref_, tau_);
   feedforward_max_ = std::max(feedforward_max_, tau_.lpNorm<Eigen::Infinity>());
   const double w = options_.servo_bandwidth_rad_s;
@@ -98,7 +100,7 @@ void Simulator::step(const TrajectorySample& a, const TrajectorySample& b, doubl
     // Joint servo on the error at the step's start, through the joint-space inertia of the
     // free-floating system under zero momentum, Hm - Hbm^T Hb^-1 Hbm (Umetani & Yoshida
     // 1989): the error then obeys e'' + 2 w e' + w^2 e ~ 0 (critically damped).
-    hermite(a, b, t, q_ref_, dq_ref_, ddq_ref_);
+    motion_.evaluate(interval, t, q_ref_, dq_ref_, ddq_ref_);
     const Eigen::VectorXd e = w * w * (q_ref_ - x_.q) + 2.0 * w * (dq_ref_ - x_.dq);
     const int n = model_.numJoints();
     crba(model_, ws_, x_.q);
@@ -143,13 +145,15 @@ void Simulator::measureSampleLimits() {
   spec.is_wheel = is_wheel_;
   spec.velocity_scale = mission_.limits.joint_velocity_scale;
   spec.acceleration = mission_.limits.joint_acceleration_rad_s2;
+  spec.jerk = mission_.limits.joint_jerk_rad_s3;
   const std::vector<TrajectorySample>& S = file_.trajectory.samples;
-  const SampleLimits l = rnsplan::measureSampleLimits(model_, ws_, spec, S, 0, S.size() - 1);
+  const SampleLimits l = rnsplan::measureSampleLimits(model_, ws_, spec, motion_, 0, S.size() - 1);
   const auto name = [&](const LimitPeak& p) { return p.joint >= 0 ? model_.jointName(p.joint) : std::string(); };
   r_.joint_position_excess_max = l.position_excess.value, r_.joint_position_excess_joint = name(l.position_excess);
   r_.joint_velocity_fraction_max = l.velocity_fraction.value, r_.joint_velocity_fraction_joint = name(l.velocity_fraction);
   r_.joint_acceleration_fraction_max = l.acceleration_fraction.value;
   r_.joint_acceleration_fraction_joint = name(l.acceleration_fraction);
+  r_.joint_jerk_fraction_max = l.jerk_fraction.value, r_.joint_jerk_fraction_joint = name(l.jerk_fraction);
   r_.joint_effort_fraction_max = l.effort_fraction.value, r_.joint_effort_fraction_joint = name(l.effort_fraction);
   r_.wheel_speed_fraction_max = l.wheel_speed_fraction.value, r_.wheel_speed_fraction_wheel = name(l.wheel_speed_fraction);
   r_.wheel_torque_fraction_max = l.wheel_torque_fraction.value;
@@ -224,6 +228,9 @@ void Simulator::addChecks() {
       "limits.joint_acceleration_rad_s2", r_.joint_acceleration_fraction_max, 1.0 + kCsvRoundingSlack, true);
   add("joint effort fraction max" + joinedName(r_.joint_effort_fraction_joint), "<limit effort>",
       r_.joint_effort_fraction_max, 1.0 + kCsvRoundingSlack, true);
+  if (mission_.limits.jerk_explicit)
+    add("joint jerk fraction max" + joinedName(r_.joint_jerk_fraction_joint), "limits.joint_jerk_rad_s3",
+        r_.joint_jerk_fraction_max, 1.0 + kCsvRoundingSlack, true);
   if (!wheels_.empty()) {
     const std::string speed = "wheel speed fraction max" + joinedName(r_.wheel_speed_fraction_wheel);
     const std::string torque = "wheel torque fraction max" + joinedName(r_.wheel_torque_fraction_wheel);
@@ -286,7 +293,7 @@ SimulationReport Simulator::run(const FreeFloatingState& start) {
       const double length = stop - t;
       if (length > 0.0) {
         const auto m = static_cast<std::size_t>(std::max(1.0, std::ceil(length / max_step - 1e-9)));
-        for (std::size_t i = 0; i < m; ++i) step(a, b, t + static_cast<double>(i) * (length / m), length / m);
+        for (std::size_t i = 0; i < m; ++i) step(k + 1, t + static_cast<double>(i) * (length / m), length / m);
       }
       t = stop;
       if (at_task_end) evaluateTask(ends[next_end++].second, stop);
@@ -410,6 +417,8 @@ nlohmann::json simulationReportJson(const SimulationReport& r) {
   j["wheel_torque_fraction_wheel"] = r.wheel_torque_fraction_wheel;
   j["joint_acceleration_fraction_max"] = r.joint_acceleration_fraction_max;
   j["joint_acceleration_fraction_joint"] = r.joint_acceleration_fraction_joint;
+  j["joint_jerk_fraction_max"] = r.joint_jerk_fraction_max;
+  j["joint_jerk_fraction_joint"] = r.joint_jerk_fraction_joint;
   j["joint_effort_fraction_max"] = r.joint_effort_fraction_max;
   j["joint_effort_fraction_joint"] = r.joint_effort_fraction_joint;
   j["torque_fraction_max"] = r.torque_fraction_max;

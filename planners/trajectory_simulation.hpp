@@ -11,20 +11,21 @@
 // dynamics of src/dynamics (RNEA, CRBA, forwardDynamics, RK4) and the collision queries.
 //
 // Method.
-// (a) Reference motion: on each sample interval [t_k, t_k+1] the cubic Hermite polynomial
-//     through (q_k, dq_k) and (q_k+1, dq_k+1); its second derivative gives ddq. It reproduces
-//     the CSV's q and dq exactly at every sample, and it assumes no smoothness the file does not
-//     have: a C2 fit would smooth acceleration jumps away at the price of leaving the samples'
-//     dq. (rnsplan's own trajectories have a continuous, jerk-bounded acceleration apart from
-//     small steps of q'' s_dot^2 at the nodes of their C1 path, trajectory/time_parametrization.) The planner integrates its own attitude prediction along the
-//     same interpolant, so a disagreement between the two is physics, not interpolation.
+// (a) Reference motion: the samples' C2 interpolant (trajectory/sample_interpolation.hpp): on
+//     each sample interval the quintic Hermite through (q, dq) at both samples and an
+//     acceleration at each sample that both of its intervals share (the parabola through the
+//     neighbouring rates). It reproduces the CSV's q and dq exactly at every sample and its
+//     acceleration is continuous, so the torques of (b) have no steps at the samples (the
+//     former cubic Hermite's acceleration jumped at every sample: wheel torques up to 1.15 x the
+//     written ones there). The planner verifies its samples along the same interpolant, so a
+//     disagreement between the two is physics, not interpolation.
 // (b) Torques: at (q, dq, ddq) of the reference and zero momentum, nu0 = -Hb^-1 Hbm dq, the
 //     base rows of [H][dnu0; ddq] + C = [0; tau] give Hb dnu0 = -Hbm ddq - C_b and RNEA the
 //     joint rows tau (Featherstone 2008, sec. 9.3; Yoshida & Nenchev, Space Robotics, 2014).
 // (c) Integration: stepFreeFloating (RK4) at a fixed step h <= min(interval / 10, 1 ms) that
 //     divides every sample interval; the torque is held constant over each step at the value
 //     of (b) at the step's midpoint (a zero-order hold at the integrator step, sampled at the
-//     midpoint: second order in h, and a torque jump at a sample never falls inside a step).
+//     midpoint: second order in h; steps never straddle a sample).
 //     Torques only at the samples (ddq by central differences of dq, torque interpolated
 //     linearly) were tried and rejected: on planar3-reach they track the file to 3.5e-4 rad
 //     only and show a spurious 3.8e-6 rad attitude error, against 1.4e-6 rad and 2.6e-8 rad
@@ -115,16 +116,20 @@ struct SimulationReport {
   // calls a task solved (trajectory/sample_limits.hpp): the largest distance of a q outside
   // [lower, upper] (rad or m), the largest |dq| / velocity limit (x limits.joint_velocity_scale
   // for arm joints; wheels at their own limit), each interval's mean acceleration against
-  // limits.joint_acceleration_rad_s2 (arm joints) and the joint forces it needs (inverse dynamics
-  // at the interval's midpoint) against every URDF effort limit; the wheels' speed and torque
-  // fractions, the same figures for the mission's wheels only (the cubic interpolant's own torque
-  // peaks are in torque_fraction_max).
+  // limits.joint_acceleration_rad_s2 and the interpolant's largest jerk against
+  // limits.joint_jerk_rad_s3 (arm joints; a check only where the mission sets the jerk limit),
+  // the joint forces at each sample (inverse dynamics under the interpolant's acceleration
+  // there) against every URDF effort limit; the wheels' speed and torque fractions, the same
+  // figures for the mission's wheels only (the torque peaks along the interpolant between
+  // samples are in torque_fraction_max).
   double joint_position_excess_max = 0.0;
   std::string joint_position_excess_joint;
   double joint_velocity_fraction_max = 0.0;
   std::string joint_velocity_fraction_joint;
   double joint_acceleration_fraction_max = 0.0;
   std::string joint_acceleration_fraction_joint;
+  double joint_jerk_fraction_max = 0.0;
+  std::string joint_jerk_fraction_joint;
   double joint_effort_fraction_max = 0.0;
   std::string joint_effort_fraction_joint;
   double wheel_speed_fraction_max = 0.0, wheel_torque_fraction_max = 0.0;

@@ -62,7 +62,7 @@ std::size_t solvedPrefix(const MissionPlan& plan) {
   return k < plan.tasks.size() && plan.tasks[k].duration_s == 0.0 ? k : 0;
 }
 
-void printSummary(const MissionPlan& plan, const std::string& dir, std::size_t prefix) {
+void printSummary(const Mission& mission, const MissionPlan& plan, const std::string& dir, std::size_t prefix) {
   std::printf("%-24s %-7s %10s %10s %12s %12s %12s\n", "task", "solved", "plan [s]", "dur [s]", "att.err [rad]",
               "baseline", "clear. [m]");
   for (const TaskReport& r : plan.tasks) {
@@ -73,6 +73,11 @@ void printSummary(const MissionPlan& plan, const std::string& dir, std::size_t p
   }
   std::printf("%s: attitude error max %.3g rad, clearance min %s m, outputs in %s\n", plan.solved ? "solved" : "NOT solved",
               plan.attitude_error_rad_max, clearanceText(plan.clearance_m_min).c_str(), dir.c_str());
+  const LimitPeak& jerk = plan.limit_fractions.jerk_fraction;
+  if (!mission.limits.jerk_explicit && jerk.value > 1.0)
+    std::printf("note: the jerk peaks at %.3g x the default limits.joint_jerk_rad_s3 (%g rad/s^3) at joint %s, where\n"
+                "      the path's acceleration steps at its nodes; set the limit in the mission to enforce it\n",
+                jerk.value, mission.limits.joint_jerk_rad_s3, plan.trajectory.joint_names[jerk.joint].c_str());
   if (prefix > 0)
     std::printf("the trajectory holds the %zu solved task(s) before \"%s\", up to t = %.2f s\n", prefix,
                 plan.tasks[prefix].name.c_str(), plan.tasks[prefix - 1].end_s);
@@ -134,7 +139,7 @@ int runPlan(const PlanCliOptions& opt) {
   }
   out.write("report.json", report.dump(2) + "\n");
   out.commit();
-  if (!opt.quiet) printSummary(plan, dir, prefix);
+  if (!opt.quiet) printSummary(mission, plan, dir, prefix);
   if (plan.interrupted || interruptFlag().load()) return kExitInterrupted;
   return plan.solved ? kExitOk : kExitFailed;
 }

@@ -73,17 +73,20 @@ void printReport(const Mission& mission, const std::string& csv, const Simulatio
               r.joint_position_excess_joint.empty() ? "-" : r.joint_position_excess_joint.c_str(),
               r.joint_velocity_fraction_max,
               r.joint_velocity_fraction_joint.empty() ? "-" : r.joint_velocity_fraction_joint.c_str());
-  std::printf("             interval means: acceleration peak %.3g of the limit (%s), effort peak %.3g of the limit (%s)\n",
+  std::printf("             effort peak %.3g of the limit (%s); interval means: acceleration peak %.3g of the limit (%s)\n",
+              r.joint_effort_fraction_max, r.joint_effort_fraction_joint.empty() ? "-" : r.joint_effort_fraction_joint.c_str(),
               r.joint_acceleration_fraction_max,
-              r.joint_acceleration_fraction_joint.empty() ? "-" : r.joint_acceleration_fraction_joint.c_str(),
-              r.joint_effort_fraction_max, r.joint_effort_fraction_joint.empty() ? "-" : r.joint_effort_fraction_joint.c_str());
+              r.joint_acceleration_fraction_joint.empty() ? "-" : r.joint_acceleration_fraction_joint.c_str());
+  std::printf("             jerk peak %.3g of limits.joint_jerk_rad_s3 (%s)%s\n", r.joint_jerk_fraction_max,
+              r.joint_jerk_fraction_joint.empty() ? "-" : r.joint_jerk_fraction_joint.c_str(),
+              mission.limits.jerk_explicit ? "" : "; not a check: the mission does not set the limit");
   if (!mission.robot.reaction_wheels.empty())
     std::printf("wheels       speed peak %.3g of the limit (%s), torque peak %.3g of the effort limit (%s)\n",
                 r.wheel_speed_fraction_max, r.wheel_speed_fraction_wheel.empty() ? "-" : r.wheel_speed_fraction_wheel.c_str(),
                 r.wheel_torque_fraction_max, r.wheel_torque_fraction_wheel.empty() ? "-" : r.wheel_torque_fraction_wheel.c_str());
   if (!r.torque_fraction_joint.empty())
-    std::printf("torque       peak %.3g of the effort limit (%s) along the cubic interpolant; not a check: the\n"
-                "             cubic overshoots where an acceleration switch falls between two samples\n",
+    std::printf("torque       peak %.3g of the effort limit (%s) along the interpolant between samples; not a\n"
+                "             check (the samples' torques above are)\n",
                 r.torque_fraction_max, r.torque_fraction_joint.c_str());
   if (std::isfinite(r.clearance_m_min))
     std::printf("clearance    min %.4f m at t = %.3f s (%s - %s)\n", r.clearance_m_min, r.clearance_time_s,
@@ -154,13 +157,16 @@ void setupSimulate(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<SimulateOptions>();
   CLI::App* sub = app.add_subcommand(
       "simulate",
-      "Independent check of a trajectory: finds the joint torques it needs (free-floating inverse\n"
+      "Independent check of a trajectory: follows the C2 interpolant of its samples (quintic\n"
+      "Hermite through q, dq and an acceleration shared by neighbouring intervals, the one plan\n"
+      "verifies), finds the joint torques it needs (free-floating inverse\n"
       "dynamics, zero momentum), integrates the full free-floating dynamics (base and every joint,\n"
       "wheels included) under them from the mission's start state, with a joint servo (--servo)\n"
       "that corrects only the integration error, and reports the base attitude error, the momentum\n"
       "residual, the CSV's base-pose prediction error, joint tracking, task errors at the task ends\n"
       "(from trajectory.json beside the CSV, else the last task at the final sample), the\n"
-      "clearance, and the samples against the URDF position and velocity limits and the wheels'\n"
+      "clearance, and the samples against the URDF position, velocity and effort limits, the\n"
+      "mission's acceleration limit (and its jerk limit when it sets one) and the wheels'\n"
       "speed and torque limits. The CSV needs t, q.<joint> and dq.<joint> for every moving joint,\n"
       "in any order; base.x .. base.qz are optional.\n"
       "Exit: 0 within the mission's limits; 1 outside (the failed limits are named); 2 invalid input.");

@@ -479,8 +479,10 @@ Mission::Limits parseLimits(const Reader& r, const json& j, const std::string& p
     out.joint_velocity_scale = r.inRange(*v, child(p, "joint_velocity_scale"), limits::kVelocityScale);
   if (const json* v = Reader::find(j, "joint_acceleration_rad_s2"))
     out.joint_acceleration_rad_s2 = r.inRange(*v, child(p, "joint_acceleration_rad_s2"), limits::kJointAcceleration);
-  if (const json* v = Reader::find(j, "joint_jerk_rad_s3"))
+  if (const json* v = Reader::find(j, "joint_jerk_rad_s3")) {
     out.joint_jerk_rad_s3 = r.inRange(*v, child(p, "joint_jerk_rad_s3"), limits::kJointJerk);
+    out.jerk_explicit = true;
+  }
   return out;
 }
 

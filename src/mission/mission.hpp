@@ -112,6 +112,9 @@ struct Mission {
     // timing's smoothing window is 2 joint_acceleration_rad_s2 / joint_jerk_rad_s3).
     double joint_jerk_rad_s3 = kDefaultJointJerk;
     static constexpr double kDefaultJointJerk = 2.0;
+    // The mission sets joint_jerk_rad_s3: then the written samples' jerk is a check of "solved"
+    // (plan) and "within limits" (simulate); the default only shapes the timing and is reported.
+    bool jerk_explicit = false;
   };
 
   struct Planner {
@@ -137,7 +140,7 @@ struct Mission {
   // 2009, eqs. 7-11; planners/reactionless_control.hpp). The driven subsystem is every joint not
   // in `compensators`: with a spline, the joints of `motion` follow a third-order spline and the
   // others hold their start positions; with a CSV (motion_csv_path), every driven joint follows
-  // the CSV's cubic Hermite interpolant, shifted by motion_start_s.
+  // the C2 interpolant of the CSV (trajectory/sample_interpolation.hpp), shifted by motion_start_s.
   struct Control {
     std::vector<std::string> compensators;  // at least one; not in motion
     JointValues motion;                     // spline: joint -> displacement (rad, m), at least one

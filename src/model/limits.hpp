@@ -61,6 +61,9 @@ inline constexpr NumberRange kJointPosition{
 // Joint rates of trajectory samples (dq columns of a CSV).
 inline constexpr NumberRange kJointRate{
     -1e4, 1e4, "rad/s (m/s for prismatic joints)", "no joint moves faster; larger rates overflow the dynamics"};
+// Joint accelerations of trajectory samples (the optional ddq columns of a CSV).
+inline constexpr NumberRange kJointSampleAcceleration{
+    -1e6, 1e6, "rad/s^2 (m/s^2 for prismatic joints)", "no joint accelerates harder; larger values overflow the dynamics"};
 // Base twist components of a motion record (base frame).
 inline constexpr NumberRange kBaseTwist{
     -1e4, 1e4, "m/s or rad/s", "no spacecraft base moves faster; larger rates overflow the dynamics"};

@@ -60,7 +60,7 @@ double parseCell(const std::string& cell, const std::string& source, std::size_t
 
 // What a column holds: the time, q or dq of joint `index`, or base component `index`.
 struct Column {
-  enum class Kind { Time, Position, Rate, Base, Twist } kind = Kind::Time;
+  enum class Kind { Time, Position, Rate, Acceleration, Base, Twist } kind = Kind::Time;
   int index = 0;
 };
 
@@ -72,7 +72,7 @@ std::vector<std::string> expectedColumns(const std::vector<std::string>& joints)
 }
 
 std::string expectedText(const std::vector<std::string>& joints) {
-  return "expected columns: " + joinNames(expectedColumns(joints), 1000) + ", optionally " +
+  return "expected columns: " + joinNames(expectedColumns(joints), 1000) + ", optionally ddq.<joint> of every joint, " +
          joinNames(std::vector<std::string>(std::begin(kBaseColumns), std::end(kBaseColumns))) + " and " +
          joinNames(std::vector<std::string>(std::begin(kTwistColumns), std::end(kTwistColumns)));
 }
@@ -83,6 +83,7 @@ std::vector<Column> parseHeader(const std::string& header, const std::string& so
   for (std::size_t j = 0; j < joints.size(); ++j) {
     known["q." + joints[j]] = {Column::Kind::Position, static_cast<int>(j)};
     known["dq." + joints[j]] = {Column::Kind::Rate, static_cast<int>(j)};
+    known["ddq." + joints[j]] = {Column::Kind::Acceleration, static_cast<int>(j)};
   }
   for (int b = 0; b < 7; ++b) known[kBaseColumns[b]] = {Column::Kind::Base, b};
   for (int b = 0; b < 6; ++b) known[kTwistColumns[b]] = {Column::Kind::Twist, b};
@@ -111,6 +112,11 @@ std::vector<Column> parseHeader(const std::string& header, const std::string& so
     if (!absent.empty() && absent.size() < std::size(group))
       throw InputError(source, place(1), what + " or none; missing " + joinNames(absent));
   };
+  std::vector<std::string> accelerations;
+  for (const std::string& j : joints) accelerations.push_back("ddq." + j);
+  std::vector<const char*> acceleration_names;
+  for (const std::string& a : accelerations) acceleration_names.push_back(a.c_str());
+  allOrNone(acceleration_names, "the accelerations need a ddq.<joint> column for every joint");
   allOrNone(kBaseColumns, "the base pose needs all seven base.* columns");
   allOrNone(kTwistColumns, "the base twist needs all six columns base.vx .. base.wz");
   return columns;
@@ -139,6 +145,7 @@ TrajectoryFile parseTrajectoryCsv(const std::string& text, const std::string& so
   };
   file.has_base_pose = has(Column::Kind::Base);
   file.has_base_twist = has(Column::Kind::Twist);
+  const bool accelerations = has(Column::Kind::Acceleration);
   while (std::getline(in, line)) {
     ++line_no;
     if (trim(line).empty()) continue;
@@ -149,6 +156,7 @@ TrajectoryFile parseTrajectoryCsv(const std::string& text, const std::string& so
     TrajectorySample s;
     s.q.resize(n);
     s.dq.resize(n);
+    if (accelerations) s.ddq.resize(n);
     double base[7] = {0, 0, 0, 1, 0, 0, 0};
     double twist[6] = {0, 0, 0, 0, 0, 0};
     for (std::size_t c = 0; c < cells.size(); ++c) {
@@ -157,6 +165,7 @@ TrajectoryFile parseTrajectoryCsv(const std::string& text, const std::string& so
       const NumberRange& range = columns[c].kind == Column::Kind::Time       ? limits::kSampleTime
                                  : columns[c].kind == Column::Kind::Position ? limits::kJointPosition
                                  : columns[c].kind == Column::Kind::Rate     ? limits::kJointRate
+                                 : columns[c].kind == Column::Kind::Acceleration ? limits::kJointSampleAcceleration
                                  : columns[c].kind == Column::Kind::Twist    ? limits::kBaseTwist
                                  : columns[c].index < 3                      ? limits::kCoordinate
                                                                              : kQuaternionComponent;
@@ -165,6 +174,7 @@ TrajectoryFile parseTrajectoryCsv(const std::string& text, const std::string& so
         case Column::Kind::Time: s.t = v; break;
         case Column::Kind::Position: s.q(columns[c].index) = v; break;
         case Column::Kind::Rate: s.dq(columns[c].index) = v; break;
+        case Column::Kind::Acceleration: s.ddq(columns[c].index) = v; break;
         case Column::Kind::Base: base[columns[c].index] = v; break;
         case Column::Kind::Twist: twist[columns[c].index] = v; break;
       }

@@ -1,5 +1,6 @@
 // Reading trajectories back from disk: trajectory.csv (SPEC.md "Outputs": t, q.<joint> and
-// dq.<joint> for every moving joint, optionally the predicted base pose base.x .. base.qz) and
+// dq.<joint> for every moving joint, optionally ddq.<joint> for every one, which plans write,
+// and the predicted base pose base.x .. base.qz) and
 // the task boundaries of trajectory.json. Files need not come from rnsplan: columns may come in
 // any order, samples need not be uniform in time, the base columns may be absent. A motion
 // record (`simulate --record`, `identify`) may add the base twist in the base frame,
@@ -24,8 +25,8 @@ struct TrajectoryFile {
 };
 
 // Reads the CSV at path. joint_names: every moving joint of the robot, model order; each needs
-// its q.<name> and dq.<name> column, and any other column than these, t and base.* is an error.
-// The twist columns come all six or none.
+// its q.<name> and dq.<name> column, and any other column than these, ddq.*, t and base.* is an
+// error. The ddq columns come for every joint or none, the twist columns all six or none.
 TrajectoryFile readTrajectoryCsv(const std::string& path, const std::vector<std::string>& joint_names);
 
 // The same for CSV text already in memory; source names it in messages.

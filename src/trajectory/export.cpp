@@ -1,6 +1,7 @@
 // CSV/JSON formatting of trajectories, the bound on their size and the warning for large ones.
 #include "trajectory/export.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -16,8 +17,15 @@ void put(std::string& out, double v) {
   out += buf;
 }
 
-// Columns of trajectory.csv: t, q and dq of every joint, the base pose.
-double trajectoryColumns(std::size_t joints) { return 1.0 + 2.0 * static_cast<double>(joints) + 7.0; }
+// Columns of trajectory.csv: t, q, dq and ddq of every joint, the base pose.
+double trajectoryColumns(std::size_t joints) { return 1.0 + 3.0 * static_cast<double>(joints) + 7.0; }
+
+// Every sample carries its acceleration (plans; not the records of simulate).
+bool withAccelerations(const Trajectory& tr) {
+  return !tr.samples.empty() && std::all_of(tr.samples.begin(), tr.samples.end(), [](const TrajectorySample& s) {
+    return s.ddq.size() == s.dq.size();
+  });
+}
 
 }  // namespace
 
@@ -28,6 +36,9 @@ std::string trajectoryCsv(const Trajectory& tr, bool with_twist) {
   for (const std::string& j : tr.joint_names) out += ",q." + j;
   for (const std::string& j : tr.joint_names) out += ",dq." + j;
   out += ",base.x,base.y,base.z,base.qw,base.qx,base.qy,base.qz";
+  const bool accelerations = withAccelerations(tr);
+  if (accelerations)
+    for (const std::string& j : tr.joint_names) out += ",ddq." + j;
   out += with_twist ? ",base.vx,base.vy,base.vz,base.wx,base.wy,base.wz\n" : "\n";
   for (const TrajectorySample& s : tr.samples) {
     put(out, s.t);
@@ -38,6 +49,8 @@ std::string trajectoryCsv(const Trajectory& tr, bool with_twist) {
     out += ",", put(out, s.q_IB.x());
     out += ",", put(out, s.q_IB.y());
     out += ",", put(out, s.q_IB.z());
+    if (accelerations)
+      for (Eigen::Index i = 0; i < s.ddq.size(); ++i) out += ",", put(out, s.ddq(i));
     if (with_twist) {
       for (int i = 0; i < 3; ++i) out += ",", put(out, s.v_B(i));
       for (int i = 0; i < 3; ++i) out += ",", put(out, s.w_B(i));
@@ -61,6 +74,7 @@ nlohmann::json trajectoryJson(const Trajectory& tr) {
                        {"dq", std::vector<double>(s.dq.data(), s.dq.data() + s.dq.size())},
                        {"base", {{"xyz", {s.p_IB.x(), s.p_IB.y(), s.p_IB.z()}},
                                  {"quaternion_wxyz", {s.q_IB.w(), s.q_IB.x(), s.q_IB.y(), s.q_IB.z()}}}}});
+    if (s.ddq.size() > 0) samples.back()["ddq"] = std::vector<double>(s.ddq.data(), s.ddq.data() + s.ddq.size());
   }
   j["samples"] = samples;
   return j;

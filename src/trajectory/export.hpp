@@ -15,7 +15,8 @@ namespace rnsplan {
 // v as a JSON number, or null where it is not finite (JSON has no NaN or infinity).
 nlohmann::json finiteOrNull(double v);
 
-// with_twist adds the base twist columns base.vx .. base.wz (a motion record, csv_reader.hpp).
+// Samples that all carry an acceleration (a plan's) add the columns ddq.<joint> after the base
+// pose; with_twist adds the base twist columns base.vx .. base.wz (a motion record, csv_reader.hpp).
 std::string trajectoryCsv(const Trajectory& trajectory, bool with_twist = false);
 nlohmann::json trajectoryJson(const Trajectory& trajectory);
 std::string wheelsCsv(const WheelSchedule& wheels);

@@ -1,5 +1,6 @@
 // The planned trajectory as written to disk: uniform samples of every moving joint with the
-// base pose the plan predicts, and the task boundaries.
+// base pose the plan predicts, and the task boundaries (the motion between samples:
+// trajectory/sample_interpolation.hpp).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -17,6 +18,9 @@ struct TrajectorySample {
   // record's optional base.vx .. base.wz columns (zero when absent; plans do not write them).
   Eigen::Vector3d v_B = Eigen::Vector3d::Zero();  // m/s
   Eigen::Vector3d w_B = Eigen::Vector3d::Zero();  // rad/s
+  // Acceleration (rad/s^2; m/s^2) where the file gives it (the optional ddq.<joint> columns;
+  // plans write them), else empty: SampleInterpolant then estimates it from the rates.
+  Eigen::VectorXd ddq;
 };
 
 struct TaskSpan {
@@ -31,18 +35,9 @@ struct Trajectory {
   std::vector<TaskSpan> tasks;
 };
 
-// Cubic Hermite interpolant of (q, dq) between samples a and b at time t in [a.t, b.t], with its
-// first and second time derivatives (simulate's reference motion; control's CSV motion).
-inline void hermite(const TrajectorySample& a, const TrajectorySample& b, double t, Eigen::VectorXd& q,
-                    Eigen::VectorXd& dq, Eigen::VectorXd& ddq) {
-  const double h = b.t - a.t, u = (t - a.t) / h, u2 = u * u, u3 = u2 * u;
-  q = (2 * u3 - 3 * u2 + 1) * a.q + (u3 - 2 * u2 + u) * h * a.dq + (-2 * u3 + 3 * u2) * b.q + (u3 - u2) * h * b.dq;
-  dq = (6 * u2 - 6 * u) / h * (a.q - b.q) + (3 * u2 - 4 * u + 1) * a.dq + (3 * u2 - 2 * u) * b.dq;
-  ddq = (12 * u - 6) / (h * h) * (a.q - b.q) + (6 * u - 4) / h * a.dq + (6 * u - 2) / h * b.dq;
-}
-
 // Per-wheel schedule derived from the samples: speed (rad/s), momentum I_axial * speed
-// (N m s), torque I_axial * d(speed)/dt (N m, central differences).
+// (N m s), torque (N m: the wheel joint's force of sampleJointForces, trajectory/sample_limits.hpp,
+// the one report.json's wheel_torque_fraction_max measures).
 struct WheelSchedule {
   std::vector<std::string> wheels;
   std::vector<double> t;
