@@ -35,6 +35,9 @@ constexpr double kStartTolerance = 1e-6;
 constexpr double kSpanEndSlack = 1e-6;
 // Allowance of the limit checks on the samples for the CSV's decimal rounding (12 digits).
 constexpr double kCsvRoundingSlack = 1e-9;
+// The same for the jerk, whose quintic coefficients take q's rounding over dt^3: 12 digits of
+// q ~ 1 rad at dt = 0.01 s move it by ~1e-4 rad/s^3 (3e-5 of a 2 rad/s^3 limit measured).
+constexpr double kJerkRoundingSlack = 1e-3;
 
 double rotationAngle(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return Eigen::AngleAxisd(a.inverse() * b).angle();
@@ -230,7 +233,7 @@ void Simulator::addChecks() {
       r_.joint_effort_fraction_max, 1.0 + kCsvRoundingSlack, true);
   if (mission_.limits.jerk_explicit)
     add("joint jerk fraction max" + joinedName(r_.joint_jerk_fraction_joint), "limits.joint_jerk_rad_s3",
-        r_.joint_jerk_fraction_max, 1.0 + kCsvRoundingSlack, true);
+        r_.joint_jerk_fraction_max, 1.0 + kJerkRoundingSlack, true);
   if (!wheels_.empty()) {
     const std::string speed = "wheel speed fraction max" + joinedName(r_.wheel_speed_fraction_wheel);
     const std::string torque = "wheel torque fraction max" + joinedName(r_.wheel_torque_fraction_wheel);

@@ -404,7 +404,7 @@ TEST(PlanCli, BlockedGoalFailsWithAReasonAndExitOne) {
 }
 
 TEST(PlanCli, SamplesTooCoarseForTheTimingAreSlowedDownUntilTheyHoldTheAttitude) {
-  // output.dt = 2 s: at the speed the limits allow, the cubic interpolation between samples
+  // output.dt = 2 s: at the speed the limits allow, the interpolation between samples
   // leaves the null space by more than the 1e-6 rad tolerance (1e-5 .. 1e-4 rad), although the
   // planned path holds it. The same path timed slower (halvings of the speed) puts the samples
   // closer along it: the plan lasts a power of two times longer, and simulate, which reads the
@@ -425,16 +425,17 @@ TEST(PlanCli, SamplesTooCoarseForTheTimingAreSlowedDownUntilTheyHoldTheAttitude)
   EXPECT_NEAR(std::exp2(std::round(std::log2(ratio))), ratio, 1e-5 * ratio) << "slowed by " << ratio;
   EXPECT_EQ(runCli("simulate " + coarse + " " + coarse_out + "/trajectory.csv --json > /dev/null"), 0);
 
-  // A tolerance of 1e-9 rad: even 16 times slower the samples 2 s apart do not hold it.
+  // A tolerance of 1e-11 rad (the path itself holds 5e-13): even 16 times slower the samples
+  // 2 s apart do not hold it (1.2e-10 rad measured along their quintic interpolant).
   const std::string tight = writeMission("servicer7-reach-handle", [](nlohmann::json& m) {
     m["output"]["dt"] = 2.0;
-    m["reaction"]["attitude_tolerance_rad"] = 1e-9;
+    m["reaction"]["attitude_tolerance_rad"] = 1e-11;
   });
   const std::string tight_out = tempDir("tight_dt");
   EXPECT_EQ(runCli("plan " + tight + " -o " + tight_out + plan), 1);
   const nlohmann::json refused = nlohmann::json::parse(slurp(tight_out + "/report.json"));
   EXPECT_FALSE(refused["solved"].get<bool>());
-  EXPECT_GT(refused["attitude_error_rad_max"].get<double>(), 1e-9);
+  EXPECT_GT(refused["attitude_error_rad_max"].get<double>(), 1e-11);
   const std::string reason = refused["tasks"][0]["reason"].get<std::string>();
   EXPECT_NE(reason.find("16 times slower"), std::string::npos) << reason;
   EXPECT_NE(reason.find("use a smaller output.dt"), std::string::npos) << reason;

@@ -2,12 +2,17 @@
 // verification behind "solved": the timed torques against the effort limits by an inverse
 // dynamics that shares no code with the timing's (the CRBA matrix and the RNEA bias term,
 // solved for the zero-momentum joint forces), the attitude of one path timed two ways, effort
-// limits that bind on a mission built for it, and plan/simulate agreement on what was written.
+// limits that bind on a mission built for it, and plan/simulate agreement on what was written;
+// the samples' C2 interpolant (exact on polynomials it must reproduce, its acceleration
+// continuous across a plan's samples by finite differences), wheels.csv's torques against
+// report.json and against the rotor's I ddq, a goal the written samples miss failing both plan
+// and simulate, and a jerk limit the mission sets failing or slowing a plan.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -20,7 +25,10 @@
 #include "planners/mission_planner.hpp"
 #include "planners/trajectory_simulation.hpp"
 #include "random_robot.hpp"
+#include "cli_run.hpp"
 #include "trajectory/csv_reader.hpp"
+#include "trajectory/export.hpp"
+#include "trajectory/sample_interpolation.hpp"
 #include "trajectory/time_parametrization.hpp"
 
 namespace rnsplan {
@@ -276,6 +284,257 @@ TEST_F(TimedMission, WrittenAccelerationIsContinuousThroughPathJoins) {
     a_prev = a;
   }
   EXPECT_LE(step, J * dt);
+}
+
+
+// ---- the samples' interpolant ------------------------------------------------------------
+
+// Samples every h of q(t) = sum_k c_k t^k per joint (two joints), with dq and, if asked, ddq.
+std::vector<TrajectorySample> polynomialSamples(const std::vector<std::vector<double>>& c, double h, int count,
+                                                bool with_ddq) {
+  std::vector<TrajectorySample> S;
+  for (int i = 0; i < count; ++i) {
+    TrajectorySample s;
+    s.t = 0.3 + i * h * (1.0 + 0.1 * (i % 3));  // uneven spacing
+    if (i > 0) s.t = S.back().t + h * (1.0 + 0.1 * (i % 3));
+    s.q = s.dq = Eigen::VectorXd::Zero(2);
+    if (with_ddq) s.ddq = Eigen::VectorXd::Zero(2);
+    for (int j = 0; j < 2; ++j)
+      for (std::size_t k = 0; k < c[j].size(); ++k) {
+        s.q(j) += c[j][k] * std::pow(s.t, k);
+        if (k >= 1) s.dq(j) += k * c[j][k] * std::pow(s.t, k - 1);
+        if (with_ddq && k >= 2) s.ddq(j) += k * (k - 1) * c[j][k] * std::pow(s.t, k - 2);
+      }
+    S.push_back(std::move(s));
+  }
+  return S;
+}
+
+TEST(SampleInterpolation, ReproducesThePolynomialsItMustBeExactFor) {
+  // With the accelerations given, the quintic Hermite reproduces every polynomial of degree
+  // <= 5; without, the parabola through three rates is exact for rates of degree <= 2, so a
+  // cubic q(t) comes out exactly, first and last interval included. Rounding: values ~1,
+  // |c| <= 2 and t <= 2: 1e-11 on q, dq, ddq (h = 0.1 divides ddq's rounding by h^2 ~ 1e-2).
+  const std::vector<std::vector<double>> quintic{{0.2, -1.0, 0.5, 0.3, -0.2, 0.05}, {-0.1, 0.4, -0.7, 0.2, 0.1, -0.02}};
+  const std::vector<std::vector<double>> cubic{{0.2, -1.0, 0.5, 0.3}, {-0.1, 0.4, -0.7, 0.2}};
+  for (const auto& [c, with_ddq] : {std::pair{quintic, true}, std::pair{cubic, false}}) {
+    const std::vector<TrajectorySample> S = polynomialSamples(c, 0.1, 12, with_ddq);
+    const SampleInterpolant motion(S);
+    Eigen::VectorXd q, dq, ddq;
+    for (double t = S.front().t; t <= S.back().t; t += 0.0137) {
+      motion.evaluate(motion.intervalAt(t), t, q, dq, ddq);
+      for (int j = 0; j < 2; ++j) {
+        double qe = 0, dqe = 0, ddqe = 0;
+        for (std::size_t k = 0; k < c[j].size(); ++k) {
+          qe += c[j][k] * std::pow(t, k);
+          if (k >= 1) dqe += k * c[j][k] * std::pow(t, k - 1);
+          if (k >= 2) ddqe += k * (k - 1) * c[j][k] * std::pow(t, k - 2);
+        }
+        EXPECT_NEAR(q(j), qe, 1e-11) << "t " << t << (with_ddq ? " quintic" : " cubic");
+        EXPECT_NEAR(dq(j), dqe, 1e-11) << "t " << t;
+        EXPECT_NEAR(ddq(j), ddqe, 1e-11) << "t " << t;
+      }
+    }
+  }
+}
+
+// The cubic Hermite through (q, dq) of samples a, b: its d2q/dt2 at u = 0 and u = 1 (the
+// interpolation simulate used before; here only to show what the test below detects).
+void cubicEndAccelerations(const TrajectorySample& a, const TrajectorySample& b, Eigen::VectorXd& at_a,
+                           Eigen::VectorXd& at_b) {
+  const double h = b.t - a.t;
+  at_a = (6.0 * (b.q - a.q) / h - 4.0 * a.dq - 2.0 * b.dq) / h;
+  at_b = (-6.0 * (b.q - a.q) / h + 2.0 * a.dq + 4.0 * b.dq) / h;
+}
+
+TEST_F(TimedMission, InterpolatedAccelerationIsContinuousAcrossTheWrittenSamples) {
+  // planar3-reach (the largest acceleration steps of the shipped missions) as written: the
+  // acceleration on both sides of every sample, by one-sided differences of the interpolant's
+  // rate over delta, not by its own ddq. A one-sided difference is off from the side's
+  // acceleration by at most delta / 2 times that side's largest jerk (SampleInterpolant::jerkMax),
+  // and rounding of dq (~1e-16 |dq|) adds 2e-16 |dq| / delta per side: the two sides must agree
+  // to the sum. The cubic Hermite of the same samples jumps by more at most samples.
+  const std::string mission = kSource + "/missions/planar3-reach.json";
+  const fs::path out = dir_ / "planar3";
+  ASSERT_EQ(test::runCli("plan " + mission + " -o " + out.string() + " --quiet --time-limit 600").exit_code, 0);
+  const Mission m = parseMissionFile(mission);
+  const RobotModel model = *loadMissionScene(m).model;
+  const TrajectoryFile file = readTrajectoryCsv((out / "trajectory.csv").string(), model.jointNames());
+  const std::vector<TrajectorySample>& S = file.trajectory.samples;
+  ASSERT_EQ(S.front().ddq.size(), S.front().dq.size());  // the plan writes its accelerations
+  const SampleInterpolant motion(S);
+  const double delta = 1e-5;
+  Eigen::VectorXd q, dq0, dq1, ddq, left, right, unused;
+  double cubic_jump = 0.0, tolerance_max = 0.0;
+  std::size_t checked = 0;
+  for (std::size_t i = 1; i + 1 < S.size(); ++i) {
+    const double t = S[i].t;
+    motion.evaluate(i, t - delta, q, dq0, ddq);
+    motion.evaluate(i, t, q, dq1, ddq);
+    const Eigen::VectorXd before = (dq1 - dq0) / delta;
+    motion.evaluate(i + 1, t, q, dq0, ddq);
+    motion.evaluate(i + 1, t + delta, q, dq1, ddq);
+    const Eigen::VectorXd after = (dq1 - dq0) / delta;
+    const Eigen::VectorXd bound = 0.5 * delta * (motion.jerkMax(i) + motion.jerkMax(i + 1));
+    cubicEndAccelerations(S[i - 1], S[i], unused, left);
+    cubicEndAccelerations(S[i], S[i + 1], right, unused);
+    for (Eigen::Index j = 0; j < before.size(); ++j) {
+      const double tolerance = bound(j) + 4e-16 * S[i].dq.cwiseAbs().maxCoeff() / delta;
+      EXPECT_LE(std::abs(before(j) - after(j)), tolerance) << "sample " << i << ", joint " << j;
+      tolerance_max = std::max(tolerance_max, tolerance);
+      cubic_jump = std::max(cubic_jump, std::abs(left(j) - right(j)));
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100u);
+  // The former cubic interpolation of the same samples jumps far beyond the bound.
+  EXPECT_GT(cubic_jump, 10.0 * tolerance_max) << cubic_jump << " vs " << tolerance_max;
+}
+
+// A shipped mission with absolute paths and the given edits, written into dir.
+std::string editedMission(const fs::path& dir, const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+  nlohmann::json m = nlohmann::json::parse(slurp(kSource + "/missions/" + name + ".json"));
+  m["robot"]["urdf"] = kSource + "/missions/" + m["robot"]["urdf"].get<std::string>();
+  edit(m);
+  const std::string path = (dir / (name + "-edited.json")).string();
+  std::ofstream(path) << m.dump(1);
+  return path;
+}
+
+TEST_F(TimedMission, WheelsCsvTorquesAreTheReportsAndTheRotorsIddq) {
+  // servicer7-wheels-only: the wheels absorb every reaction near their torque limit. wheels.csv
+  // and report.json's wheel torque fraction come from one computation (the inverse dynamics at
+  // each sample): the largest |torque| / effort over the file's rows is the report's fraction
+  // to the file's 12 digits. Independently, a wheel's torque is the rate of its rotor's axial
+  // momentum, I (ddq_w + a . dw0), with dw0 ~ 0 in a reactionless motion: I times the central
+  // difference of the file's speeds, O(h^2 jerk) off (the rotor's speed is C2 here).
+  const std::string mission = kSource + "/missions/servicer7-wheels-only.json";
+  const fs::path out = dir_ / "wheels";
+  ASSERT_EQ(test::runCli("plan " + mission + " -o " + out.string() + " --quiet --time-limit 600").exit_code, 0);
+  const Mission m = parseMissionFile(mission);
+  const RobotModel model = *loadMissionScene(m).model;
+  const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
+  std::ifstream in(out / "wheels.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  {
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) header.push_back(cell);
+  }
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::vector<double> row;
+    for (std::string cell; std::getline(ss, cell, ',');) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  ASSERT_GT(rows.size(), 100u);
+  double fraction = 0.0, torque_peak = 0.0, difference = 0.0;
+  for (const std::string& w : m.robot.reaction_wheels) {
+    const int j = *model.findJoint(w);
+    const double effort = model.jointBody(j).effort_limit, I = rotorInertia(model, j);
+    const auto col = [&](const std::string& name) {
+      return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+    };
+    const std::size_t sc = col("speed." + w), tc = col("torque." + w);
+    ASSERT_LT(tc, header.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      fraction = std::max(fraction, std::abs(rows[i][tc]) / effort);
+      torque_peak = std::max(torque_peak, std::abs(rows[i][tc]));
+      if (i == 0 || i + 1 == rows.size()) continue;
+      const double central = I * (rows[i + 1][sc] - rows[i - 1][sc]) / (rows[i + 1][0] - rows[i - 1][0]);
+      difference = std::max(difference, std::abs(rows[i][tc] - central));
+    }
+  }
+  EXPECT_NEAR(fraction, report["wheel_torque_fraction_max"].get<double>(), 1e-9);
+  EXPECT_GT(fraction, 0.9);  // the wheels work hard here
+  EXPECT_LT(difference, 0.02 * torque_peak) << difference << " of " << torque_peak;
+}
+
+TEST_F(TimedMission, AGoalTheWrittenSamplesMissFailsPlanAndSimulateAlike) {
+  // servicer7-reach-handle with samples 5 s apart, the goal's position tolerance 1 mm and a
+  // loose attitude tolerance: the path ends within 0.2 mm of the goal, but the task ends between
+  // two samples, and there the samples' interpolant is 3 mm off. plan refuses (exit 1) and names
+  // the goal check; simulate, following the same samples, fails the same task's position check
+  // and no other, with the same error (to its tracking, ~1e-7 rad over a ~2 m arm: 1e-5 m).
+  const std::string path = editedMission(dir_, "servicer7-reach-handle", [](nlohmann::json& m) {
+    m["output"]["dt"] = 5.0;
+    m["reaction"]["attitude_tolerance_rad"] = 1e-3;
+    m["tasks"][0]["tolerance"]["position_m"] = 0.001;
+    m.erase("expect");  // regress's expectations are no part of "solved"
+  });
+  const fs::path out = dir_ / "missed";
+  const test::CliRun planned = test::runCli("plan " + path + " -o " + out.string() + " --quiet --time-limit 600");
+  EXPECT_EQ(planned.exit_code, 1) << planned.output();
+  const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_FALSE(report["solved"].get<bool>());
+  const std::string reason = report["tasks"][0]["reason"].get<std::string>();
+  EXPECT_NE(reason.find("miss the goal at the task's end"), std::string::npos) << reason;
+
+  // The same plan in memory (no files are written for it), its samples written as plan would.
+  Mission m = parseMissionFile(path);
+  m.planner.time_limit_s = 600;
+  const MissionPlan plan = planMission(m, loadMissionScene(m));
+  ASSERT_FALSE(plan.solved);
+  EXPECT_EQ(plan.tasks[0].reason, reason);
+  fs::create_directories(dir_ / "written");
+  std::ofstream(dir_ / "written" / "trajectory.csv") << trajectoryCsv(plan.trajectory);
+  std::ofstream(dir_ / "written" / "trajectory.json") << trajectoryJson(plan.trajectory).dump(1);
+  const test::CliRun simulated =
+      test::runCli("simulate " + path + " " + (dir_ / "written" / "trajectory.csv").string() + " --json");
+  EXPECT_EQ(simulated.exit_code, 1) << simulated.output();
+  const nlohmann::json sim = nlohmann::json::parse(simulated.out);
+  for (const auto& c : sim["checks"]) {
+    const bool position = c["what"].get<std::string>() == "task \"reach-handle\" position error";
+    EXPECT_EQ(c["passed"].get<bool>(), !position) << c.dump();
+  }
+  EXPECT_NEAR(sim["tasks"][0]["position_error_m"].get<double>(), report["tasks"][0]["position_error_m"].get<double>(), 1e-5);
+}
+
+TEST_F(TimedMission, AJerkLimitTheMissionSetsIsAConditionOfSolved) {
+  // planar3-reach: its C1 path's acceleration steps at the nodes, spread over a sample
+  // interval by the interpolant, give jerk peaks far above the default 2 rad/s^3, which is
+  // reported (enforced: false) and noted. Set in the mission, the limit is a check: the task is
+  // timed slower by halves (jerk falls at least with the square of the speed) until its
+  // samples meet it, and simulate checks the same limit on the same samples.
+  const std::string shipped = kSource + "/missions/planar3-reach.json";
+  const fs::path free_out = dir_ / "default";
+  const test::CliRun free_run = test::runCli("plan " + shipped + " -o " + free_out.string() + " --time-limit 600");
+  ASSERT_EQ(free_run.exit_code, 0) << free_run.output();
+  EXPECT_NE(free_run.out.find("set the limit in the mission to enforce it"), std::string::npos) << free_run.out;
+  const nlohmann::json free_report = nlohmann::json::parse(slurp(free_out / "report.json"));
+  EXPECT_FALSE(free_report["limit_fractions"]["jerk"]["enforced"].get<bool>());
+  EXPECT_GT(free_report["limit_fractions"]["jerk"]["fraction"].get<double>(), 1.0);
+
+  const std::string path = editedMission(dir_, "planar3-reach", [](nlohmann::json& m) { m["limits"]["joint_jerk_rad_s3"] = 2.0; });
+  const fs::path out = dir_ / "explicit";
+  ASSERT_EQ(test::runCli("plan " + path + " -o " + out.string() + " --quiet --time-limit 600").exit_code, 0);
+  const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_TRUE(report["limit_fractions"]["jerk"]["enforced"].get<bool>());
+  EXPECT_LE(report["limit_fractions"]["jerk"]["fraction"].get<double>(), 1.0);
+  const double ratio = report["tasks"][0]["duration_s"].get<double>() / free_report["tasks"][0]["duration_s"].get<double>();
+  // A power of two up to the re-timed stretches of the averaged profile, whose check grid stays
+  // at most 2 ms apart at any speed (0.2 % measured).
+  EXPECT_NEAR(std::exp2(std::round(std::log2(ratio))), ratio, 1e-2 * ratio) << "slowed by " << ratio;
+  EXPECT_GE(ratio, 2.0);
+  const test::CliRun simulated = test::runCli("simulate " + path + " " + (out / "trajectory.csv").string() + " --json");
+  EXPECT_EQ(simulated.exit_code, 0) << simulated.output();
+  const nlohmann::json sim = nlohmann::json::parse(simulated.out);
+  bool jerk_checked = false;
+  for (const auto& c : sim["checks"])
+    if (c["limit_source"].get<std::string>() == "limits.joint_jerk_rad_s3") jerk_checked = c["passed"].get<bool>();
+  EXPECT_TRUE(jerk_checked);
+  // The CSV's 12 digits of q (|q| <= 2.5 rad here) enter the quintic's jerk through coefficients
+  // of up to 60 (q1 - q0) / dt^3: 120e-12 * 2.5 / dt^3 rad/s^3, over the 2 rad/s^3 limit.
+  const double dt = parseMissionFile(path).output.dt;
+  EXPECT_NEAR(sim["joint_jerk_fraction_max"].get<double>(), report["limit_fractions"]["jerk"]["fraction"].get<double>(),
+              120e-12 * 2.5 / (dt * dt * dt) / 2.0);
+
+  // The shipped plan's samples against the explicit limit: simulate fails them, named.
+  const test::CliRun strict = test::runCli("simulate " + path + " " + (free_out / "trajectory.csv").string());
+  EXPECT_EQ(strict.exit_code, 1);
+  EXPECT_NE(strict.out.find("joint jerk fraction max"), std::string::npos) << strict.out;
 }
 
 }  // namespace
