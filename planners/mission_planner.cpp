@@ -35,7 +35,7 @@ constexpr double kDefaultVelocityLimit = 1.0;
 constexpr double kWheelAngleBound = 1e9;
 // Share of a joint's effort limit that the timing spends; the rest covers the difference
 // between the path's torque at its collocation points and the torque a reader of the samples
-// finds (inverse dynamics at each sample interval's midpoint under its mean acceleration).
+// finds (inverse dynamics at each sample under its interpolant's acceleration there).
 constexpr double kEffortShare = 0.98;
 // Default work budgets per task (RK4 steps of the field, planner.max_propagations overrides):
 // the control planners' 400 000 steps take ~10 s on one core; the steered search spends
