@@ -46,10 +46,14 @@ constexpr std::uint64_t kSteeredWorkBudget = 2000000;
 // arm's own null-space motion is ten times cheaper than handing the same share of reaction to
 // the wheels, so the wheels take only what the arm would need loops for.
 constexpr double kAssistWheelShare = 0.1;
-// Longest RK4 step of the attitude measured over the written samples, s: ten steps per interval
-// at output.dt = 0.01 s. With one (0.01 s) the quintic interpolant's attitude came out up to
-// 25 % high (planar3-reach 8.6e-8 rad against 6.9e-8 at 1 ms, the cubic's figure before).
+// Longest RK4 step of the attitude measured over the written samples, s, and the fewest steps
+// per sample interval. One step per interval overstates the attitude along the quintic
+// interpolant by ~25 % whatever the interval (planar3-reach: 8.6e-8 rad at output.dt 0.01 s
+// with 10 ms steps, and at 0.001 s with 1 ms steps, against 6.9e-8 converged; where the path's
+// acceleration steps inside an interval the quintic bends within it); four steps agree with
+// the converged figure to the three digits printed.
 constexpr double kMeasureStep = 0.001;
+constexpr int kMinMeasureSteps = 4;
 // Halvings of a sample interval at most when its clearance bound falls below the padding
 // (2^6 = 64 checks per interval at worst, in the few intervals that come that close).
 constexpr int kClearanceHalvings = 6;
@@ -434,7 +438,7 @@ std::vector<std::size_t> sampleAndVerify(const Mission& mission, const MissionSc
   // sample.
   const std::vector<TrajectorySample>& S = plan.trajectory.samples;
   const SampleInterpolant motion(S);
-  const int substeps = std::max(1, static_cast<int>(std::ceil(dt / kMeasureStep - 1e-9)));
+  const int substeps = std::max(kMinMeasureSteps, static_cast<int>(std::ceil(dt / kMeasureStep - 1e-9)));
   Eigen::Quaterniond att = held;
   plan.clearance_m_min = INFINITY;
   std::vector<double> sample_clearance(plan.trajectory.samples.size());
@@ -570,7 +574,8 @@ std::vector<std::size_t> sampleAndVerify(const Mission& mission, const MissionSc
       slow.push_back(t);
       fail("exceed limits.joint_jerk_rad_s3 " + shortNumber(mission.limits.joint_jerk_rad_s3) + " rad/s^3 at joint \"" +
            model.jointName(limits_here.jerk_fraction.joint) + "\" (" + shortNumber(limits_here.jerk_fraction.value) +
-           " of it)" + slower + "; raise limits.joint_jerk_rad_s3");
+           " of it)" + slower + "; raise limits.joint_jerk_rad_s3 (the path's acceleration steps at its nodes, which " +
+           "the interpolation spreads over one output.dt, make most of this jerk)");
     }
     plan.task_position_error_m_max = std::max(plan.task_position_error_m_max, r.goal_errors.position_m);
     plan.task_orientation_error_rad_max = std::max(plan.task_orientation_error_rad_max, r.goal_errors.orientation_rad);

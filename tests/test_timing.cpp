@@ -531,6 +531,20 @@ TEST_F(TimedMission, AJerkLimitTheMissionSetsIsAConditionOfSolved) {
   EXPECT_NEAR(sim["joint_jerk_fraction_max"].get<double>(), report["limit_fractions"]["jerk"]["fraction"].get<double>(),
               120e-12 * 2.5 / (dt * dt * dt) / 2.0);
 
+  // Samples every 1 ms spread the same acceleration steps over a tenth of the time: even 16 times
+  // slower the jerk exceeds the limit, and the plan says so.
+  const std::string fine = editedMission(dir_, "planar3-reach", [](nlohmann::json& m) {
+    m["limits"]["joint_jerk_rad_s3"] = 2.0;
+    m["output"]["dt"] = 0.001;
+  });
+  const fs::path fine_out = dir_ / "fine";
+  EXPECT_EQ(test::runCli("plan " + fine + " -o " + fine_out.string() + " --quiet --time-limit 600").exit_code, 1);
+  const nlohmann::json refused = nlohmann::json::parse(slurp(fine_out / "report.json"));
+  const std::string reason = refused["tasks"][0]["reason"].get<std::string>();
+  EXPECT_NE(reason.find("exceed limits.joint_jerk_rad_s3"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("16 times slower"), std::string::npos) << reason;
+  EXPECT_GT(refused["limit_fractions"]["jerk"]["fraction"].get<double>(), 1.0);
+
   // The shipped plan's samples against the explicit limit: simulate fails them, named.
   const test::CliRun strict = test::runCli("simulate " + path + " " + (free_out / "trajectory.csv").string());
   EXPECT_EQ(strict.exit_code, 1);
