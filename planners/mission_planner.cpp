@@ -500,7 +500,7 @@ std::vector<std::size_t> sampleAndVerify(const Mission& mission, const MissionSc
   };
 
   // Verification of the written samples, task by task: "solved" is what `simulate` reading
-  // them would say. The goal at the task's end (the samples' cubic interpolant there), the
+  // them would say. The goal at the task's end (the samples' interpolant there), the
   // attitude tolerance, clearance >= padding at the samples and between them, every limit.
   const double tolerance = mission.reaction.attitude_tolerance_rad;
   SampleLimitSpec spec;

@@ -237,8 +237,9 @@ TEST(ReactionlessControl, TorquesAreEquationsEightAndNine) {
 }
 
 // A trajectory CSV as the driven motion: the mission's spline written as samples (q, dq every
-// 5 ms) is one cubic per joint, which the CSV's cubic Hermite interpolant reproduces exactly, so
-// the experiment gives the spline's peaks. A CSV not starting at the start configuration is
+// 5 ms) is one cubic per joint, which the CSV's C2 interpolant reproduces exactly (without ddq
+// columns its acceleration at a sample is the parabola through three rates, exact for a cubic's
+// quadratic rate), so the experiment gives the spline's peaks. A CSV not starting at the start configuration is
 // refused.
 TEST(ReactionlessControl, CsvMotionReproducesTheSpline) {
   const JustinFixture f("justin-left-arm-low-gain");

@@ -111,7 +111,7 @@ TEST_P(PlannedTrajectory, SimulatesReactionlessWithinTheMissionsLimits) {
 
   if (m.reaction.wheels != WheelMode::Off) {
     // Wheel torque: plan and simulate measure it by the same rule (trajectory/sample_limits.hpp:
-    // inverse dynamics under each interval's mean acceleration), the plan on its samples, the
+    // inverse dynamics at each sample under the interpolant's acceleration), the plan on its samples, the
     // simulation on the CSV's 12-digit copy of them: equal to ~1e-10.
     const json report = json::parse(readText(dir.path() / "report.json"));
     const double planned = report["wheel_torque_fraction_max"].get<double>();
@@ -443,6 +443,13 @@ TEST(TrajectoryCsvReader, ReadsColumnsInAnyOrderWithAndWithoutBasePose) {
   EXPECT_DOUBLE_EQ(s.q(1), 0.5);
   EXPECT_DOUBLE_EQ(s.dq(0), 1.0);
   EXPECT_DOUBLE_EQ(s.dq(1), 2.0);
+  EXPECT_EQ(s.ddq.size(), 0);  // no ddq columns: SampleInterpolant estimates them
+
+  const TrajectoryFile c = parseTrajectoryCsv("t,q.arm_j1,q.arm_j2,dq.arm_j1,dq.arm_j2,ddq.arm_j2,ddq.arm_j1\n"
+                                              "0,0,0,0,0,0,0\n0.1,0,0,0,0,-3,4.5\n", "c.csv", kJoints);
+  ASSERT_EQ(c.trajectory.samples[1].ddq.size(), 2);
+  EXPECT_DOUBLE_EQ(c.trajectory.samples[1].ddq(0), 4.5);
+  EXPECT_DOUBLE_EQ(c.trajectory.samples[1].ddq(1), -3.0);
 
   const TrajectoryFile b = parseTrajectoryCsv(
       "t,q.arm_j1,q.arm_j2,dq.arm_j1,dq.arm_j2,base.x,base.y,base.z,base.qw,base.qx,base.qy,base.qz\n"
@@ -467,6 +474,10 @@ TEST(TrajectoryCsvReader, MalformedFilesNameFileLineAndColumn) {
       {"q.arm_j1,q.arm_j2,dq.arm_j1,dq.arm_j2\n", "traj.csv: line 1: missing column t"},
       {"t,q.arm_j1,q.arm_j2,dq.arm_j1,dq.arm_j2,q.arm_j9\n", "traj.csv: line 1: unknown column \"q.arm_j9\" (expected columns: t,"},
       {"t,q.arm_j1,q.arm_j2,dq.arm_j1,dq.arm_j2,t\n", "traj.csv: line 1: column \"t\" appears twice"},
+      {"t,q.arm_j1,q.arm_j2,dq.arm_j1,dq.arm_j2,ddq.arm_j2\n",
+       "traj.csv: line 1: the accelerations need a ddq.<joint> column for every joint or none; missing ddq.arm_j1"},
+      {header.substr(0, header.size() - 1) + ",ddq.arm_j1,ddq.arm_j2\n0,0,0,0,0,0,0\n0.1,0,0,0,0,2e6,0\n",
+       "traj.csv: line 3, column ddq.arm_j1: 2e+06 rad/s^2 (m/s^2 for prismatic joints) is outside the allowed range"},
       {"t,q.arm_j1,q.arm_j2,dq.arm_j1,dq.arm_j2,base.x,base.y,base.z\n",
        "traj.csv: line 1: the base pose needs all seven base.* columns or none; missing base.qw, base.qx"},
       {header + row0 + "0.1,0,abc,0,0\n", "traj.csv: line 3, column q.arm_j2: \"abc\" is not a number"},
