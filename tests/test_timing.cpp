@@ -389,6 +389,36 @@ TEST_F(TimedMission, InterpolatedAccelerationIsContinuousAcrossTheWrittenSamples
   EXPECT_GT(checked, 100u);
   // The former cubic interpolation of the same samples jumps far beyond the bound.
   EXPECT_GT(cubic_jump, 10.0 * tolerance_max) << cubic_jump << " vs " << tolerance_max;
+
+  // The attitude along both interpolants of these samples (kinematic integral, ten RK4 steps
+  // per interval): the C2 one holds it no worse than the cubic did, to 1 %. Both turn the base
+  // by the path's own ~6.9e-8 rad plus what their departure from it between samples adds
+  // (measured: 6.89485e-8 against 6.89468e-8 rad, 3e-5 apart); 1 % is well below the 25 %
+  // by which a coarse measure of the quintic was seen to overstate it.
+  const MissionScene scene = loadMissionScene(m);
+  Workspace ws(model);
+  const Eigen::Quaterniond held(scene.X_IB_start.linear());
+  Eigen::Quaterniond quintic_att = held, cubic_att = held;
+  double quintic_error = 0.0, cubic_error = 0.0;
+  for (std::size_t i = 1; i < S.size(); ++i) {
+    const TrajectorySample &a = S[i - 1], &b = S[i];
+    const double h = b.t - a.t;
+    quintic_att = integrateBaseAttitude(
+        model, ws, [&](double t, Eigen::VectorXd& qs, Eigen::VectorXd& dqs) { motion.evaluate(i, t, qs, dqs, ddq); }, a.t,
+        b.t, 10, quintic_att);
+    cubic_att = integrateBaseAttitude(
+        model, ws,
+        [&](double t, Eigen::VectorXd& qs, Eigen::VectorXd& dqs) {
+          const double u = (t - a.t) / h, u2 = u * u, u3 = u2 * u;
+          qs = (2 * u3 - 3 * u2 + 1) * a.q + (u3 - 2 * u2 + u) * h * a.dq + (-2 * u3 + 3 * u2) * b.q + (u3 - u2) * h * b.dq;
+          dqs = (6 * u2 - 6 * u) / h * (a.q - b.q) + (3 * u2 - 4 * u + 1) * a.dq + (3 * u2 - 2 * u) * b.dq;
+        },
+        a.t, b.t, 10, cubic_att);
+    quintic_error = std::max(quintic_error, Eigen::AngleAxisd(held.inverse() * quintic_att).angle());
+    cubic_error = std::max(cubic_error, Eigen::AngleAxisd(held.inverse() * cubic_att).angle());
+  }
+  EXPECT_GT(cubic_error, 1e-9);  // planar3-reach's path turns the base by ~7e-8 rad
+  EXPECT_LE(quintic_error, 1.01 * cubic_error) << quintic_error << " vs " << cubic_error;
 }
 
 // A shipped mission with absolute paths and the given edits, written into dir.
