@@ -295,8 +295,7 @@ std::vector<TrajectorySample> polynomialSamples(const std::vector<std::vector<do
   std::vector<TrajectorySample> S;
   for (int i = 0; i < count; ++i) {
     TrajectorySample s;
-    s.t = 0.3 + i * h * (1.0 + 0.1 * (i % 3));  // uneven spacing
-    if (i > 0) s.t = S.back().t + h * (1.0 + 0.1 * (i % 3));
+    s.t = i == 0 ? 0.3 : S.back().t + h * (1.0 + 0.1 * (i % 3));  // uneven spacing
     s.q = s.dq = Eigen::VectorXd::Zero(2);
     if (with_ddq) s.ddq = Eigen::VectorXd::Zero(2);
     for (int j = 0; j < 2; ++j)
@@ -437,7 +436,9 @@ TEST_F(TimedMission, WheelsCsvTorquesAreTheReportsAndTheRotorsIddq) {
   // each sample): the largest |torque| / effort over the file's rows is the report's fraction
   // to the file's 12 digits. Independently, a wheel's torque is the rate of its rotor's axial
   // momentum, I (ddq_w + a . dw0), with dw0 ~ 0 in a reactionless motion: I times the central
-  // difference of the file's speeds, O(h^2 jerk) off (the rotor's speed is C2 here).
+  // difference of the file's speeds. That is off by O(h^2) of the torque's curvature, and by up
+  // to half a step where the path's acceleration steps at a node between the two samples:
+  // measured 1.2 % of the peak torque, bound 2 %.
   const std::string mission = kSource + "/missions/servicer7-wheels-only.json";
   const fs::path out = dir_ / "wheels";
   ASSERT_EQ(test::runCli("plan " + mission + " -o " + out.string() + " --quiet --time-limit 600").exit_code, 0);
