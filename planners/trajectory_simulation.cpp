@@ -164,7 +164,7 @@ void Simulator::measureSampleLimits() {
 }
 
 void Simulator::measureSample(const TrajectorySample& s) {
-  TrajectorySample recorded{s.t, x_.q, x_.dq, x_.q_IB, x_.p_IB, x_.nu0.head<3>(), x_.nu0.tail<3>()};
+  TrajectorySample recorded{s.t, x_.q, x_.dq, x_.q_IB, x_.p_IB, x_.nu0.head<3>(), x_.nu0.tail<3>(), {}};  // no ddq: a record has none
   r_.record.samples.push_back(std::move(recorded));
   const Eigen::VectorXd dev = (x_.q - s.q).cwiseAbs();
   Eigen::Index worst = 0;
