@@ -422,6 +422,23 @@ std::string twinMission(const std::string& which) {
   return std::string(RNSPLAN_SOURCE_DIR) + "/missions/digital-twin/servicer7-twin-" + which + ".json";
 }
 
+// An excitation of the twin's arm joints (not its wheels) from the mission's start, within its
+// acceleration limit and the URDF's velocity limits.
+ExcitationSpec twinExcitationSpec(const Mission& mission, const MissionScene& scene, double duration_s) {
+  const RobotModel& model = *scene.model;
+  ExcitationSpec spec;
+  spec.q_start = scene.q_start;
+  spec.X_IB_start = scene.X_IB_start;
+  spec.r_IG = scene.r_IG;
+  for (int j = 0; j < model.numJoints(); ++j) {
+    spec.moving.push_back(model.jointName(j).rfind("arm_", 0) == 0);
+    spec.velocity_limit.push_back(model.jointBody(j).velocity_limit);
+  }
+  spec.acceleration_limit = mission.limits.joint_acceleration_rad_s2;
+  spec.duration_s = duration_s;
+  return spec;
+}
+
 TEST(Identify, ExcitationDesignLowersTheConditionNumberWithinTheLimits) {
   // The design against its own random start of the same length (the acceptance of issue 14):
   // lower condition number, every sample within the position and velocity limits and
@@ -434,16 +451,7 @@ TEST(Identify, ExcitationDesignLowersTheConditionNumberWithinTheLimits) {
   const IdentificationProblem problem = identificationProblem(model, {*model.findFrame("payload")});
   const IdentifiableSet set = identifiableSet(model, ws, problem);
   ASSERT_EQ(set.rank, 10);
-  ExcitationSpec spec;
-  spec.q_start = scene.q_start;
-  spec.X_IB_start = scene.X_IB_start;
-  spec.r_IG = scene.r_IG;
-  for (int j = 0; j < model.numJoints(); ++j) {
-    spec.moving.push_back(model.jointName(j).rfind("arm_", 0) == 0);
-    spec.velocity_limit.push_back(model.jointBody(j).velocity_limit);
-  }
-  spec.acceleration_limit = mission.limits.joint_acceleration_rad_s2;
-  spec.duration_s = 10.0;
+  ExcitationSpec spec = twinExcitationSpec(mission, scene, 10.0);
   spec.evaluations = 150;
   const ExcitationDesign d = designExcitation(model, *scene.world, problem, set, spec);
   ASSERT_TRUE(d.feasible) << d.infeasibility;
@@ -534,16 +542,7 @@ TwinMonteCarlo twinMonteCarlo(int seeds, double relative, bool twist_only) {
   Workspace ws(model);
   const IdentificationProblem problem = identificationProblem(model, {*model.findFrame("payload")});
   const IdentifiableSet set = identifiableSet(model, ws, problem);
-  ExcitationSpec spec;
-  spec.q_start = scene.q_start;
-  spec.X_IB_start = scene.X_IB_start;
-  spec.r_IG = scene.r_IG;
-  for (int j = 0; j < model.numJoints(); ++j) {
-    spec.moving.push_back(model.jointName(j).rfind("arm_", 0) == 0);
-    spec.velocity_limit.push_back(model.jointBody(j).velocity_limit);
-  }
-  spec.acceleration_limit = believed.limits.joint_acceleration_rad_s2;
-  spec.duration_s = 10.0;
+  ExcitationSpec spec = twinExcitationSpec(believed, scene, 10.0);
   spec.dt = 0.02;
   spec.evaluations = 100;
   const ExcitationDesign d = designExcitation(model, *scene.world, problem, set, spec);
