@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -460,6 +461,26 @@ TEST(ControlCli, WritesTheThreeRunsAndTheRatios) {
   const test::CliRun regress = test::runCli("regress " + strict_file + " -o " + tmp.path().string() + "/runs");
   EXPECT_EQ(regress.exit_code, 1) << regress.output();
   EXPECT_NE(regress.out.find("reaction_ratio_max: "), std::string::npos) << regress.output();
+
+  // regress --bench runs it once per seed; a control run has no planning time, attitude error or
+  // plan duration: the table says "-" and the JSON null, not 0 or nan.
+  nlohmann::json unbounded = shorter;
+  unbounded.erase("expect");
+  const std::string bench_file = tmp.file("bench.json", unbounded.dump());
+  const std::string figures = tmp.path().string() + "/figures.json";
+  const test::CliRun bench = test::runCli("regress " + bench_file + " --bench 2 --bench-json " + figures + " -o " +
+                                          tmp.path().string() + "/bench");
+  ASSERT_EQ(bench.exit_code, 0) << bench.output();
+  const std::size_t row = bench.out.rfind(shorter["name"].get<std::string>());
+  ASSERT_NE(row, std::string::npos) << bench.out;
+  std::istringstream cells(bench.out.substr(row, bench.out.find('\n', row) - row));
+  std::vector<std::string> words{std::istream_iterator<std::string>(cells), std::istream_iterator<std::string>()};
+  ASSERT_EQ(words.size(), 7u) << bench.out;  // name, "2/2", "(100%)", four figures
+  EXPECT_EQ(words[1], "2/2");
+  for (std::size_t k = 3; k < 7; ++k) EXPECT_EQ(words[k], "-") << bench.out;
+  const nlohmann::json json = nlohmann::json::parse(std::ifstream(figures));
+  EXPECT_TRUE(json["missions"][0]["planning_time_s_median"].is_null()) << json.dump(2);
+  EXPECT_TRUE(json["missions"][0]["duration_s_median"].is_null()) << json.dump(2);
 }
 
 }  // namespace

@@ -608,11 +608,14 @@ BenchSummary summarize(const MissionFile& m, const std::vector<Run>& runs, const
     if (res.status == RunResult::Status::Done) {
       const Metrics mt = metricsOf(res.report);
       ++s.runs;
-      plan.push_back(mt.planning_time_s);
+      // A control mission runs no search and writes no plan: it has none of these numbers.
+      if (!m.mission->control) plan.push_back(mt.planning_time_s);
       if (mt.solved) {
         ++s.solved;
-        attitude.push_back(mt.attitude_error_rad);
-        duration.push_back(mt.duration_s);
+        if (!m.mission->control) {
+          attitude.push_back(mt.attitude_error_rad);
+          duration.push_back(mt.duration_s);
+        }
       }
       entry.update({{"solved", mt.solved},
                     {"planning_time_s", finiteOrNull(mt.planning_time_s)},
@@ -650,8 +653,16 @@ void printBenchTable(const std::vector<MissionFile>& missions, const std::vector
     char success[32];
     std::snprintf(success, sizeof success, "%d/%d (%.0f%%)", s.solved, s.runs,
                   s.runs ? 100.0 * s.solved / s.runs : 0.0);
-    std::printf("%-*s  %14s %13.3f %13.3f %17.3g %12.2f", w, missions[i].name.c_str(), success, s.plan_median_s,
-                s.plan_p90_s, s.attitude_median_rad, s.duration_median_s);
+    // "-" where the runs give no number (a control mission; no solved run).
+    const auto cell = [](double v, const char* format) {
+      if (!std::isfinite(v)) return std::string("-");
+      char text[32];
+      std::snprintf(text, sizeof text, format, v);
+      return std::string(text);
+    };
+    std::printf("%-*s  %14s %13s %13s %17s %12s", w, missions[i].name.c_str(), success,
+                cell(s.plan_median_s, "%.3f").c_str(), cell(s.plan_p90_s, "%.3f").c_str(),
+                cell(s.attitude_median_rad, "%.3g").c_str(), cell(s.duration_median_s, "%.2f").c_str());
     if (s.crashed) std::printf("  %d crashed", s.crashed);
     std::printf("\n");
   }
