@@ -193,18 +193,17 @@ bool RnsSteering::steer(RnsScratch& s, const Eigen::VectorXd& from, const Eigen:
   const double amplitude = 0.5 * std::sqrt(across) + 0.05 * delta.norm();
   std::uint64_t rng = hashEndpoints(from, to);
 
-  // With `closure`, pure RNS: the pseudo-random harmonics, then the loops of the bracket
+  // The pseudo-random harmonics, then, for a closure in the pure RNS, the loops of the bracket
   // expansion (first-order: for a wide gap its loops can be far too large or small, and a
   // failed solve costs a full Levenberg-Marquardt run, so only where the search needs this one
-  // connection).
-  Eigen::MatrixXd bracket_seed = Eigen::MatrixXd::Zero(na, nb);
-  bracket_seed.col(0) = delta;
-  const bool has_bracket_seed = closure && system_.stateSize() == na && system_.wheelShare() == 0.0 &&
-                                bracketSeed(s, from, delta - along, bracket_seed);
-  for (int attempt = 0; attempt < options_.attempts + (has_bracket_seed ? 1 : 0); ++attempt) {
+  // connection); the brackets are analysed only once the other seeds have failed.
+  const bool bracket_attempt = closure && system_.stateSize() == na && system_.wheelShare() == 0.0;
+  for (int attempt = 0; attempt < options_.attempts + (bracket_attempt ? 1 : 0); ++attempt) {
     Eigen::MatrixXd lambda(na, nb);
-    if (has_bracket_seed && attempt == options_.attempts) {
-      lambda = bracket_seed;
+    if (attempt == options_.attempts) {
+      lambda.setZero();
+      lambda.col(0) = delta;
+      if (!bracketSeed(s, from, delta - along, lambda)) break;
     } else {
       lambda.col(0) = delta;
       for (int m = 1; m < nb; ++m)

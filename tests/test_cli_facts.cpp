@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -122,6 +123,19 @@ TEST_F(CliFacts, CheckNotesThatAGoalLargerThanTheRnsNeedsLoops) {
   EXPECT_EQ(r.out.find("reachable leaf"), std::string::npos) << r.out;
 }
 
+// The first-order base turn of servicer7's straight joint segment that moves `joint` by `delta`
+// about the segment's midpoint (the other joints as given, the rest 0): w0 = -Hw^-1 Hbar dq from
+// the coupling at the midpoint, second-order terms ~1e-6 relative.
+double servicer7StraightTurn(const std::map<std::string, double>& midpoint, const std::string& joint, double delta) {
+  const RobotModel model = loadUrdfFile(kSource + "/robots/servicer7/servicer7.urdf");
+  Workspace ws(model);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.numJoints()), dq = q;
+  for (const auto& [name, value] : midpoint) q(*model.findJoint(name)) = value;
+  dq(*model.findJoint(joint)) = delta;
+  angularCoupling(model, ws, q);
+  return baseAngularVelocity(ws, dq).norm();
+}
+
 TEST_F(CliFacts, CheckGivesTheBaseTurnThatTheLoopsOfAFullJointGoalMustMakeUpFor) {
   // servicer7, wheels off: a full configuration 2 mrad of arm_j1 away from the start. The
   // straight joint path turns the base by w0 = -Hw^-1 Hbar dq to first order (the closed form
@@ -143,14 +157,7 @@ TEST_F(CliFacts, CheckGivesTheBaseTurnThatTheLoopsOfAFullJointGoalMustMakeUpFor)
   const std::size_t at = r.out.find(label);
   ASSERT_NE(at, std::string::npos) << r.out;
   const double printed = std::stod(r.out.substr(at + label.size()));
-  const RobotModel model = loadUrdfFile(kSource + "/robots/servicer7/servicer7.urdf");
-  Workspace ws(model);
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.numJoints()), dq = q;
-  q(*model.findJoint("arm_j2")) = 0.2;
-  q(*model.findJoint("arm_j1")) = 0.001;  // the segment's midpoint
-  dq(*model.findJoint("arm_j1")) = 0.002;
-  angularCoupling(model, ws, q);
-  const double expected = baseAngularVelocity(ws, dq).norm();
+  const double expected = servicer7StraightTurn({{"arm_j2", 0.2}, {"arm_j1", 0.001}}, "arm_j1", 0.002);
   EXPECT_NEAR(printed, expected, 6e-3 * expected) << r.out;
   EXPECT_NE(r.out.find("goal dimension 7 exceeds the RNS dimension 4"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("costly"), std::string::npos) << r.out;  // 2e-5 rad: a short loop
@@ -194,15 +201,8 @@ TEST_F(CliFacts, CheckMeasuresEachTaskFromThePreviousTasksNearestGoalConfigurati
   ASSERT_NE(at, std::string::npos) << r.out;
   EXPECT_GT(at, r.out.find("  nudge ")) << r.out;  // the 7-D task's line, not the trackable one's
   const double printed = std::stod(r.out.substr(at + label.size()));
-  const RobotModel model = loadUrdfFile(kSource + "/robots/servicer7/servicer7.urdf");
-  Workspace ws(model);
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.numJoints()), dq = q;
-  q(*model.findJoint("arm_j2")) = 0.2;
-  q(*model.findJoint("arm_j1")) = 0.5;
-  q(*model.findJoint("arm_j4")) = 0.001;  // the segment's midpoint
-  dq(*model.findJoint("arm_j4")) = 0.002;
-  angularCoupling(model, ws, q);
-  const double expected = baseAngularVelocity(ws, dq).norm();
+  const double expected =
+      servicer7StraightTurn({{"arm_j2", 0.2}, {"arm_j1", 0.5}, {"arm_j4", 0.001}}, "arm_j4", 0.002);
   EXPECT_NEAR(printed, expected, 6e-3 * expected) << r.out;
 }
 
