@@ -551,12 +551,9 @@ TwinMonteCarlo twinMonteCarlo(int seeds, double relative, bool twist_only) {
   const MissionScene truth = loadMissionScene(truth_mission);
   TrajectoryFile design{d.trajectory, true, false};
   const SimulationReport sim = simulateTrajectory(truth_mission, *truth.model, *truth.world, design, "design");
-  const RobotModel real = loadUrdfFile(std::string(RNSPLAN_SOURCE_DIR) + "/robots/servicer7-payload/servicer7-payload-true.urdf");
-  const double m_true = real.frames()[*real.findFrame("payload")].inertia.mass;
-  const InertialParameters pt = inertialParameters(real.frames()[*real.findFrame("payload")].inertia);
-  VectorXd phi_true(static_cast<Eigen::Index>(problem.columns.size()));
-  for (std::size_t k = 0; k < problem.columns.size(); ++k) phi_true(static_cast<Eigen::Index>(k)) = pt(problem.columns[k].second);
-  const VectorXd beta_true = baseParameters(set, phi_true);
+  // The true robot is the twin's true mission's (same frames as the believed one).
+  const double m_true = truth.model->frames()[*truth.model->findFrame("payload")].inertia.mass;
+  const VectorXd beta_true = baseParameters(set, trueColumns(*truth.model, problem));
   int mass_index = -1;
   for (int i = 0; i < set.rank; ++i)
     if (problem.columns[static_cast<std::size_t>(set.independent[static_cast<std::size_t>(i)])].second == 0) mass_index = i;
@@ -633,6 +630,9 @@ TEST(IdentifyFit, TwistNoiseBiasIsCompensated) {
               mc.fit_pairs);
   EXPECT_LE(std::abs(mean), 3.0 * sd / std::sqrt(static_cast<double>(N)));
   EXPECT_GE(mc.fit_within, 0.95 * mc.fit_pairs);
+  // The bias this test guards is there without the compensation.
+  const double raw_mean = std::accumulate(mc.raw_error.begin(), mc.raw_error.end(), 0.0) / N;
+  EXPECT_GT(std::abs(raw_mean), 3.0 * 3.0 * sd / std::sqrt(static_cast<double>(N)));
 }
 
 std::string readText(const std::filesystem::path& path) {

@@ -357,7 +357,8 @@ TEST_F(TimedMission, InterpolatedAccelerationIsContinuousAcrossTheWrittenSamples
   const fs::path out = dir_ / "planar3";
   ASSERT_EQ(test::runCli("plan " + mission + " -o " + out.string() + " --quiet --time-limit 600").exit_code, 0);
   const Mission m = parseMissionFile(mission);
-  const RobotModel model = *loadMissionScene(m).model;
+  const MissionScene scene = loadMissionScene(m);
+  const RobotModel& model = *scene.model;
   const TrajectoryFile file = readTrajectoryCsv((out / "trajectory.csv").string(), model.jointNames());
   const std::vector<TrajectorySample>& S = file.trajectory.samples;
   ASSERT_EQ(S.front().ddq.size(), S.front().dq.size());  // the plan writes its accelerations
@@ -394,7 +395,6 @@ TEST_F(TimedMission, InterpolatedAccelerationIsContinuousAcrossTheWrittenSamples
   // by the path's own ~6.9e-8 rad plus what their departure from it between samples adds
   // (measured: 6.89485e-8 against 6.89468e-8 rad, 3e-5 apart); 1 % is well below the 25 %
   // by which a coarse measure of the quintic was seen to overstate it.
-  const MissionScene scene = loadMissionScene(m);
   Workspace ws(model);
   const Eigen::Quaterniond held(scene.X_IB_start.linear());
   Eigen::Quaterniond quintic_att = held, cubic_att = held;

@@ -104,8 +104,6 @@ std::vector<MotionSample> withFittedJoints(const PeriodicFit& fit, const std::ve
 
 namespace {
 
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
-
 // Per sample, the lower-triangular L_k^-1 of C_k = L_k L_k^T (an identity for no whitening).
 using Whitening = std::vector<Matrix6d>;
 

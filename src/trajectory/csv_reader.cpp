@@ -107,16 +107,14 @@ std::vector<Column> parseHeader(const std::string& header, const std::string& so
   // A group of columns that comes whole or not at all.
   const auto allOrNone = [&](const auto& group, const std::string& what) {
     std::vector<std::string> absent;
-    for (const char* b : group)
-      if (!seen[b]) absent.push_back(b);
+    for (const auto& b : group)
+      if (!seen[std::string(b)]) absent.emplace_back(b);
     if (!absent.empty() && absent.size() < std::size(group))
       throw InputError(source, place(1), what + " or none; missing " + joinNames(absent));
   };
   std::vector<std::string> accelerations;
   for (const std::string& j : joints) accelerations.push_back("ddq." + j);
-  std::vector<const char*> acceleration_names;
-  for (const std::string& a : accelerations) acceleration_names.push_back(a.c_str());
-  allOrNone(acceleration_names, "the accelerations need a ddq.<joint> column for every joint");
+  allOrNone(accelerations, "the accelerations need a ddq.<joint> column for every joint");
   allOrNone(kBaseColumns, "the base pose needs all seven base.* columns");
   allOrNone(kTwistColumns, "the base twist needs all six columns base.vx .. base.wz");
   return columns;

@@ -20,12 +20,6 @@ void put(std::string& out, double v) {
 // Columns of trajectory.csv: t, q, dq and ddq of every joint, the base pose.
 double trajectoryColumns(std::size_t joints) { return 1.0 + 3.0 * static_cast<double>(joints) + 7.0; }
 
-// Every sample carries its acceleration (plans; not the records of simulate).
-bool withAccelerations(const Trajectory& tr) {
-  return !tr.samples.empty() && std::all_of(tr.samples.begin(), tr.samples.end(), [](const TrajectorySample& s) {
-    return s.ddq.size() == s.dq.size();
-  });
-}
 
 }  // namespace
 
@@ -36,7 +30,7 @@ std::string trajectoryCsv(const Trajectory& tr, bool with_twist) {
   for (const std::string& j : tr.joint_names) out += ",q." + j;
   for (const std::string& j : tr.joint_names) out += ",dq." + j;
   out += ",base.x,base.y,base.z,base.qw,base.qx,base.qy,base.qz";
-  const bool accelerations = withAccelerations(tr);
+  const bool accelerations = !tr.samples.empty() && carriesAccelerations(tr.samples);  // plans; not records
   if (accelerations)
     for (const std::string& j : tr.joint_names) out += ",ddq." + j;
   out += with_twist ? ",base.vx,base.vy,base.vz,base.wx,base.wy,base.wz\n" : "\n";

@@ -29,15 +29,15 @@ Quintic quintic(const Eigen::VectorXd& q0, const Eigen::VectorXd& v0, const Eige
   return p;
 }
 
-// d^order q / dt^order at u, order 0 .. 3.
-Eigen::VectorXd derivative(const Quintic& p, double u, int order) {
-  Eigen::VectorXd r = Eigen::VectorXd::Zero(p.c[0].size());
+// d^order q / dt^order at u, order 0 .. 3, into r (Horner's scheme, in place).
+void derivative(const Quintic& p, double u, int order, Eigen::VectorXd& r) {
+  r.setZero(p.c[0].size());
   for (int k = 5; k >= order; --k) {
     double falling = 1.0;  // k (k - 1) ... (k - order + 1)
     for (int m = 0; m < order; ++m) falling *= k - m;
     r = r * u + falling * p.c[k];
   }
-  return r / std::pow(p.h, order);
+  r /= std::pow(p.h, order);
 }
 
 }  // namespace
@@ -46,7 +46,7 @@ SampleInterpolant::SampleInterpolant(const std::vector<TrajectorySample>& sample
   const std::size_t N = samples.size();
   if (N == 0) throw std::invalid_argument("SampleInterpolant: no samples");
   ddq_.resize(N);
-  if (std::all_of(samples.begin(), samples.end(), [](const TrajectorySample& s) { return s.ddq.size() == s.dq.size(); })) {
+  if (carriesAccelerations(samples)) {
     for (std::size_t i = 0; i < N; ++i) ddq_[i] = samples[i].ddq;
     return;
   }
@@ -82,9 +82,9 @@ void SampleInterpolant::evaluate(std::size_t i, double t, Eigen::VectorXd& q, Ei
   const TrajectorySample &a = samples_[i - 1], &b = samples_[i];
   const Quintic p = quintic(a.q, a.dq, ddq_[i - 1], b.q, b.dq, ddq_[i], b.t - a.t);
   const double u = std::clamp((t - a.t) / p.h, 0.0, 1.0);
-  q = derivative(p, u, 0);
-  dq = derivative(p, u, 1);
-  ddq = derivative(p, u, 2);
+  derivative(p, u, 0, q);
+  derivative(p, u, 1, dq);
+  derivative(p, u, 2, ddq);
 }
 
 Eigen::VectorXd SampleInterpolant::position(double t) const {
@@ -99,7 +99,9 @@ Eigen::VectorXd SampleInterpolant::jerkMax(std::size_t i) const {
   const TrajectorySample &a = samples_[i - 1], &b = samples_[i];
   const Quintic p = quintic(a.q, a.dq, ddq_[i - 1], b.q, b.dq, ddq_[i], b.t - a.t);
   // j(u) = (6 c3 + 24 c4 u + 60 c5 u^2) / h^3: the ends and the vertex when it lies inside.
-  const Eigen::VectorXd j0 = derivative(p, 0.0, 3), j1 = derivative(p, 1.0, 3);
+  Eigen::VectorXd j0, j1;
+  derivative(p, 0.0, 3, j0);
+  derivative(p, 1.0, 3, j1);
   Eigen::VectorXd m = j0.cwiseAbs().cwiseMax(j1.cwiseAbs());
   const double h3 = p.h * p.h * p.h;
   for (Eigen::Index k = 0; k < m.size(); ++k) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,12 @@ struct TrajectorySample {
   // plans write them), else empty: SampleInterpolant then estimates it from the rates.
   Eigen::VectorXd ddq;
 };
+
+// Every sample carries its acceleration (ddq as long as dq): plans do, simulate's records not.
+inline bool carriesAccelerations(const std::vector<TrajectorySample>& samples) {
+  return std::all_of(samples.begin(), samples.end(),
+                     [](const TrajectorySample& s) { return s.ddq.size() == s.dq.size(); });
+}
 
 struct TaskSpan {
   std::string name;
