@@ -379,10 +379,9 @@ TEST(Identify, DifferentiatedBasePoseGivesTheTwistToSecondOrder) {
   EXPECT_GT(coarse.second / fine.second, 3.0);
 }
 
-TEST(Identify, MeasurementNoiseHasTheRequestedSizeAndSeed) {
-  // 1 % of each channel's RMS: the sample sd of (noisy - clean) over 2000 samples is within 10 %
-  // of it (the sd of a sample sd is ~1/sqrt(2 N) = 1.6 %); the first sample is untouched; the
-  // same seed gives the same record, another seed another.
+// A record of 2000 random samples of two joints at 100 Hz, the base moving along x and turning
+// about z.
+Trajectory randomRecord() {
   Trajectory clean;
   std::mt19937 rng(5);
   for (int k = 0; k < 2000; ++k) {
@@ -392,8 +391,18 @@ TEST(Identify, MeasurementNoiseHasTheRequestedSizeAndSeed) {
     s.dq = randomVector(rng, 2, 3.0);
     s.v_B = randomVector(rng, 3, 0.1);
     s.w_B = randomVector(rng, 3, 0.01);
+    s.p_IB = Eigen::Vector3d(1e-3 * k, 0.0, 0.0);
+    s.q_IB = Eigen::Quaterniond(Eigen::AngleAxisd(1e-3 * k, Eigen::Vector3d::UnitZ()));
     clean.samples.push_back(s);
   }
+  return clean;
+}
+
+TEST(Identify, MeasurementNoiseHasTheRequestedSizeAndSeed) {
+  // 1 % of each channel's RMS: the sample sd of (noisy - clean) over 2000 samples is within 10 %
+  // of it (the sd of a sample sd is ~1/sqrt(2 N) = 1.6 %); the first sample is untouched; the
+  // same seed gives the same record, another seed another.
+  const Trajectory clean = randomRecord();
   Trajectory a = clean, b = clean, c = clean;
   addMeasurementNoise(a, 0.01, 7);
   addMeasurementNoise(b, 0.01, 7);
@@ -415,6 +424,77 @@ TEST(Identify, MeasurementNoiseHasTheRequestedSizeAndSeed) {
   EXPECT_NEAR(std::sqrt(sw / rw), 0.01, 1e-3);
   EXPECT_EQ(a.samples[100].dq, b.samples[100].dq);
   EXPECT_NE(a.samples[100].dq, c.samples[100].dq);
+}
+
+// The sd of noisy - clean per channel class of SensorNoise, over every sample but the first and
+// every joint or component (the noise has zero mean, so the root mean square), the attitude's
+// from the small rotation clean^-1 noisy; and the number of draws behind each.
+struct NoiseSpread {
+  SensorNoise sd{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  double joint_draws = 0.0, component_draws = 0.0;
+};
+
+NoiseSpread noiseSpread(const Trajectory& clean, const Trajectory& noisy) {
+  NoiseSpread out;
+  SensorNoise& sum = out.sd;  // sums of squares first
+  for (std::size_t k = 1; k < clean.samples.size(); ++k) {
+    const TrajectorySample &c = clean.samples[k], &n = noisy.samples[k];
+    sum.q_rad += (n.q - c.q).squaredNorm();
+    sum.dq_rad_s += (n.dq - c.dq).squaredNorm();
+    sum.position_m += (n.p_IB - c.p_IB).squaredNorm();
+    sum.attitude_rad += std::pow(c.q_IB.angularDistance(n.q_IB), 2);
+    sum.velocity_m_s += (n.v_B - c.v_B).squaredNorm();
+    sum.rate_rad_s += (n.w_B - c.w_B).squaredNorm();
+    out.joint_draws += static_cast<double>(c.q.size());
+    out.component_draws += 3.0;
+  }
+  for (double* v : {&sum.q_rad, &sum.dq_rad_s}) *v = std::sqrt(*v / out.joint_draws);
+  for (double* v : {&sum.position_m, &sum.attitude_rad, &sum.velocity_m_s, &sum.rate_rad_s})
+    *v = std::sqrt(*v / out.component_draws);
+  return out;
+}
+
+// Every channel's measured sd within 5 sigma of the requested one: the root mean square s of n
+// zero-mean normal draws of sd sigma has sd sigma / sqrt(2 n) (to first order), so a wrong
+// channel (another's sd, or none) fails while a correct one fails once in 1.7 million.
+void expectSensorNoise(const NoiseSpread& got, const SensorNoise& want) {
+  const auto check = [](const char* channel, double s, double sigma, double draws) {
+    EXPECT_NEAR(s, sigma, 5.0 * sigma / std::sqrt(2.0 * draws)) << channel << " over " << draws << " draws";
+  };
+  check("q", got.sd.q_rad, want.q_rad, got.joint_draws);
+  check("dq", got.sd.dq_rad_s, want.dq_rad_s, got.joint_draws);
+  check("position", got.sd.position_m, want.position_m, got.component_draws);
+  check("velocity", got.sd.velocity_m_s, want.velocity_m_s, got.component_draws);
+  check("rate", got.sd.rate_rad_s, want.rate_rad_s, got.component_draws);
+  // The angle of a rotation vector of three components of sd sigma: its mean square is 3 sigma^2
+  // as for the vectors above (a chi-square of 3 n degrees of freedom).
+  check("attitude", got.sd.attitude_rad, want.attitude_rad, got.component_draws);
+}
+
+TEST(Identify, SensorNoiseHasEachChannelsSdAndFollowsItsSeed) {
+  // A distinct sd per channel class, so that a channel given another's sd, or none, fails; the
+  // first sample, the known start, untouched; the same seed gives the same record, another seed
+  // another.
+  const Trajectory clean = randomRecord();
+  const SensorNoise sd{1e-3, 2e-3, 3e-3, 4e-3, 5e-3, 6e-3};
+  Trajectory a = clean, b = clean, c = clean;
+  addSensorNoise(a, sd, 7);
+  addSensorNoise(b, sd, 7);
+  addSensorNoise(c, sd, 8);
+  expectSensorNoise(noiseSpread(clean, a), sd);
+  const TrajectorySample &first = a.samples.front(), &start = clean.samples.front();
+  EXPECT_EQ(first.q, start.q);
+  EXPECT_EQ(first.dq, start.dq);
+  EXPECT_EQ(first.p_IB, start.p_IB);
+  EXPECT_EQ(first.q_IB.coeffs(), start.q_IB.coeffs());
+  EXPECT_EQ(first.v_B, start.v_B);
+  EXPECT_EQ(first.w_B, start.w_B);
+  for (std::size_t k : {std::size_t{1}, std::size_t{1999}}) {
+    EXPECT_EQ(a.samples[k].q, b.samples[k].q);
+    EXPECT_EQ(a.samples[k].q_IB.coeffs(), b.samples[k].q_IB.coeffs());
+    EXPECT_NE(a.samples[k].q, c.samples[k].q);
+    EXPECT_NE(a.samples[k].w_B, c.samples[k].w_B);
+  }
 }
 
 // The digital-twin missions: the robot as believed (wrong payload) and as it is.
@@ -642,6 +722,42 @@ std::string readText(const std::filesystem::path& path) {
   return ss.str();
 }
 
+// The steps of scripts/digital-twin through the CLI, in `out`: a design of `duration` s on the
+// believed robot, its record on the true robot (with `record_options`, e.g. noise), identify
+// (with `identify_options`), the believed mission re-planned with the written URDF, and that
+// plan simulated on the true robot.
+struct TwinLoop {
+  test::CliRun identify, replanned;  // replanned: simulate --json on the true robot
+  std::string identified_urdf;
+};
+
+TwinLoop runTwinLoop(const std::string& out, const std::string& duration, const std::string& record_options,
+                     const std::string& identify_options) {
+  const std::string believed = twinMission("believed");
+  TwinLoop loop;
+  const test::CliRun design = test::runCli("identify " + believed + " --design --duration " + duration + " -o " + out +
+                                           "/design");
+  EXPECT_EQ(design.exit_code, 0) << design.output();
+  // The excitation turns the base: simulate exits 1 (outside the limits) and writes the record.
+  const test::CliRun record = test::runCli("simulate " + twinMission("true") + " " + out + "/design/trajectory.csv --record " +
+                                           out + "/record.csv " + record_options);
+  EXPECT_TRUE(std::filesystem::exists(out + "/record.csv")) << record.output();
+  loop.identify = test::runCli("identify " + believed + " " + out + "/record.csv " + identify_options + " -o " + out + "/id");
+  EXPECT_EQ(loop.identify.exit_code, 0) << loop.identify.output();
+  loop.identified_urdf = out + "/id/servicer7-payload.urdf";
+  std::string mission = readText(believed);
+  mission.replace(mission.find("../../robots/servicer7-payload/servicer7-payload.urdf"),
+                  std::string("../../robots/servicer7-payload/servicer7-payload.urdf").size(), "servicer7-payload.urdf");
+  std::ofstream(out + "/id/replan.json") << mission;
+  EXPECT_EQ(test::runCli("plan " + out + "/id/replan.json -q -o " + out + "/replan").exit_code, 0);
+  loop.replanned = test::runCli("simulate " + twinMission("true") + " " + out + "/replan/trajectory.csv --json");
+  return loop;
+}
+
+double attitudeError(const test::CliRun& simulate_json) {
+  return nlohmann::json::parse(simulate_json.out)["attitude_error_rad_max"].get<double>();
+}
+
 TEST(IdentifyCli, TheDigitalTwinLoopRecoversThePayloadAndTheReplanIsReactionless) {
   // missions/digital-twin (docs/identify.md), noise-free: the believed 15 kg payload plan turns
   // the true robot's base (the attitude error simulate reports exceeds the tolerance); design ->
@@ -650,36 +766,74 @@ TEST(IdentifyCli, TheDigitalTwinLoopRecoversThePayloadAndTheReplanIsReactionless
   // within 1e-6 rad (simulate exit 0).
   test::TempDir dir("identify_loop");
   const std::string out = dir.path().string();
-  const std::string believed = twinMission("believed"), truth = twinMission("true");
-  ASSERT_EQ(test::runCli("plan " + believed + " -q -o " + out + "/plan").exit_code, 0);
-  const test::CliRun wrong = test::runCli("simulate " + truth + " " + out + "/plan/trajectory.csv --json");
+  ASSERT_EQ(test::runCli("plan " + twinMission("believed") + " -q -o " + out + "/plan").exit_code, 0);
+  const test::CliRun wrong = test::runCli("simulate " + twinMission("true") + " " + out + "/plan/trajectory.csv --json");
   EXPECT_EQ(wrong.exit_code, 1) << wrong.output();
-  EXPECT_GT(nlohmann::json::parse(wrong.out)["attitude_error_rad_max"].get<double>(), 1e-3);
+  EXPECT_GT(attitudeError(wrong), 1e-3);
 
-  const test::CliRun design = test::runCli("identify " + believed + " --design --duration 10 -o " + out + "/design");
-  ASSERT_EQ(design.exit_code, 0) << design.output();
-  const test::CliRun record = test::runCli("simulate " + truth + " " + out + "/design/trajectory.csv --record " + out +
-                                           "/record.csv");
-  ASSERT_TRUE(std::filesystem::exists(out + "/record.csv")) << record.output();
-  const test::CliRun id = test::runCli("identify " + believed + " " + out + "/record.csv -o " + out + "/id");
-  ASSERT_EQ(id.exit_code, 0) << id.output();
+  const TwinLoop loop = runTwinLoop(out, "10", "", "");
   const nlohmann::json report = nlohmann::json::parse(readText(out + "/id/identification.json"));
   EXPECT_EQ(report["identifiable"], 10);
-  const RobotModel identified = loadUrdfFile(out + "/id/servicer7-payload.urdf");
+  const RobotModel identified = loadUrdfFile(loop.identified_urdf);
   const RobotModel real = loadUrdfFile(std::string(RNSPLAN_SOURCE_DIR) +
                                        "/robots/servicer7-payload/servicer7-payload-true.urdf");
   const InertialParameters phi = inertialParameters(identified.frames()[*identified.findFrame("payload")].inertia);
   const InertialParameters phi_true = inertialParameters(real.frames()[*real.findFrame("payload")].inertia);
   EXPECT_LE((phi - phi_true).norm(), 1e-6 * phi_true.norm()) << phi.transpose() << "\n" << phi_true.transpose();
+  EXPECT_EQ(loop.replanned.exit_code, 0) << loop.replanned.output();
+  EXPECT_LT(attitudeError(loop.replanned), 1e-6);
+}
 
-  std::string mission = readText(believed);
-  mission.replace(mission.find("../../robots/servicer7-payload/servicer7-payload.urdf"),
-                  std::string("../../robots/servicer7-payload/servicer7-payload.urdf").size(), "servicer7-payload.urdf");
-  std::ofstream(out + "/id/replan.json") << mission;
-  ASSERT_EQ(test::runCli("plan " + out + "/id/replan.json -q -o " + out + "/replan").exit_code, 0);
-  const test::CliRun right = test::runCli("simulate " + truth + " " + out + "/replan/trajectory.csv --json");
-  EXPECT_EQ(right.exit_code, 0) << right.output();
-  EXPECT_LT(nlohmann::json::parse(right.out)["attitude_error_rad_max"].get<double>(), 1e-6);
+TEST(IdentifyCli, TheLoopUnderDefaultSensorNoiseMeetsTheAttitudeTolerance) {
+  // Issue 14's loop with the sensors of docs/identify.md ("Sensor noise"): the 60 s design
+  // recorded with --sensor-noise default (noise seed 1), identified with the periodic fit, the
+  // re-plan keeps the true robot's attitude within its 1e-6 rad tolerance (measured 4.3e-7 rad,
+  // seeds 1-5 all within 5e-7 in docs/identify.md), and the payload's mass lies within 4 of its
+  // reported sd of the true 30 kg.
+  test::TempDir dir("identify_sensor_loop");
+  const TwinLoop loop = runTwinLoop(dir.path().string(), "60", "--sensor-noise default --noise-seed 1", "--period 60");
+  const nlohmann::json report = nlohmann::json::parse(readText(dir.path() / "id" / "identification.json"));
+  const nlohmann::json& link = report["links"][0];
+  EXPECT_LE(std::abs(link["mass_kg"].get<double>() - 30.0), 4.0 * link["sd"]["mass_kg"].get<double>()) << link.dump();
+  EXPECT_EQ(loop.replanned.exit_code, 0) << loop.replanned.output();
+  EXPECT_LT(attitudeError(loop.replanned), 1e-6);
+}
+
+TEST(IdentifyCli, SensorNoiseGoesOnItsChannelsAndBadValuesAreRefused) {
+  // simulate --record --sensor-noise on a 5 s design of the twin, against the same record
+  // without noise: each key's sd on its own channel (a distinct sd per key; 5 sigma bounds, see
+  // expectSensorNoise), "default" is SensorNoise's defaults, the seed repeats the record and
+  // another seed changes it. Bad values are refused with exit 2 and a message naming the option,
+  // before anything is written; --noise-seed without a noise option too.
+  test::TempDir dir("identify_sensor_noise");
+  const std::string out = dir.path().string();
+  ASSERT_EQ(test::runCli("identify " + twinMission("believed") + " --design --duration 5 -o " + out + "/d").exit_code, 0);
+  const std::string simulate = "simulate " + twinMission("true") + " " + out + "/d/trajectory.csv --record " + out + "/";
+  const Mission mission = parseMissionFile(twinMission("true"));
+  const std::vector<std::string> joints = loadMissionScene(mission).model->jointNames();
+  const auto recorded = [&](const std::string& name, const std::string& options) {
+    const test::CliRun run = test::runCli(simulate + name + " " + options);
+    EXPECT_EQ(run.exit_code, 1) << run.output();  // the excitation turns the base
+    return readTrajectoryCsv(out + "/" + name, joints).trajectory;
+  };
+  const Trajectory clean = recorded("clean.csv", "");
+  const std::string keys = "--sensor-noise q=1e-3,dq=2e-3,position=3e-3,attitude=4e-3,velocity=5e-3,rate=6e-3";
+  const Trajectory a = recorded("a.csv", keys + " --noise-seed 4");
+  expectSensorNoise(noiseSpread(clean, a), SensorNoise{1e-3, 2e-3, 3e-3, 4e-3, 5e-3, 6e-3});
+  expectSensorNoise(noiseSpread(clean, recorded("default.csv", "--sensor-noise default")), SensorNoise{});
+  recorded("b.csv", keys + " --noise-seed 4");
+  recorded("c.csv", keys + " --noise-seed 5");
+  EXPECT_EQ(test::readFile(out + "/a.csv"), test::readFile(out + "/b.csv"));
+  EXPECT_NE(test::readFile(out + "/a.csv"), test::readFile(out + "/c.csv"));
+
+  for (const std::string bad : {"--sensor-noise qq=1e-6", "--sensor-noise q=1e-6,q=2e-6", "--sensor-noise rate=-1e-6",
+                                "--sensor-noise attitude=nan", "--sensor-noise position=2", "--sensor-noise dq=1e-4x",
+                                "--sensor-noise q=1e-6 --noise 0.01", "--noise-seed 3"}) {
+    const test::CliRun run = test::runCli(simulate + "bad.csv " + bad);
+    EXPECT_EQ(run.exit_code, 2) << bad << ": " << run.output();
+    EXPECT_NE(run.err.find(bad.substr(0, bad.find(' '))), std::string::npos) << bad << ": " << run.err;
+    EXPECT_FALSE(std::filesystem::exists(out + "/bad.csv")) << bad;
+  }
 }
 
 TEST(IdentifyCli, PeriodicRecordIsFittedAndReportedSo) {

@@ -1,12 +1,16 @@
-// `rnsplan simulate MISSION.json TRAJECTORY.csv [--step S] [--json] [--record FILE [--noise F]
-// [--noise-seed N]]`: the independent dynamic check of a trajectory
+// `rnsplan simulate MISSION.json TRAJECTORY.csv [--step S] [--json] [--record FILE [--noise F |
+// --sensor-noise KEY=SD,...] [--noise-seed N]]`: the independent dynamic check of a trajectory
 // (planners/trajectory_simulation.hpp), printed as a report; optionally the simulated motion
-// written as a record for `identify`, with seeded measurement noise (identify/motion_record.hpp).
+// written as a record for `identify`, with seeded measurement noise, relative or a sensor's in
+// physical units (identify/motion_record.hpp).
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/commands.hpp"
 #include "cli/plan_folder.hpp"
@@ -31,6 +35,7 @@ struct SimulateOptions {
   bool json = false;
   std::string record;
   double noise = 0.0;
+  std::vector<std::string> sensor_noise;  // --sensor-noise items: "default" or KEY=SD
   std::uint32_t noise_seed = 1;
 };
 
@@ -38,6 +43,66 @@ struct SimulateOptions {
 // servo at most 1000 rad/s, so that w h <= 1 at the default step (<= 1 ms), well inside RK4's
 // stability bound (w h < 2.8).
 constexpr double kMinStep = 1e-6, kMaxStep = 1.0, kMaxServo = 1e3;
+// Largest sensor noise sd, in the channel's unit (rad, rad/s, m, m/s): a radian or a metre of
+// noise measures nothing of an arm's motion and is a unit mistake; it also keeps the noisy
+// record within the ranges the CSV reader accepts.
+constexpr double kMaxSensorSd = 1.0;
+
+// The channel classes of --sensor-noise: key, unit, member of SensorNoise.
+struct SensorChannel {
+  const char* key;
+  const char* unit;
+  double SensorNoise::*sd;
+};
+constexpr std::array<SensorChannel, 6> kSensorChannels{{{"q", "rad", &SensorNoise::q_rad},
+                                                         {"dq", "rad/s", &SensorNoise::dq_rad_s},
+                                                         {"position", "m", &SensorNoise::position_m},
+                                                         {"attitude", "rad", &SensorNoise::attitude_rad},
+                                                         {"velocity", "m/s", &SensorNoise::velocity_m_s},
+                                                         {"rate", "rad/s", &SensorNoise::rate_rad_s}}};
+
+// "q=2e-06 rad, dq=0.0001 rad/s, ..." of a noise model.
+std::string sensorNoiseText(const SensorNoise& noise, bool units) {
+  std::string out;
+  for (const SensorChannel& c : kSensorChannels)
+    out += (out.empty() ? "" : ", ") + std::string(c.key) + "=" + shortNumber(noise.*c.sd) +
+           (units ? std::string(" ") + c.unit : "");
+  return out;
+}
+
+// --sensor-noise: "default", or KEY=SD items; the channels not named keep their defaults.
+SensorNoise parseSensorNoise(const std::vector<std::string>& items) {
+  SensorNoise noise;
+  if (items.size() == 1 && items.front() == "default") return noise;
+  std::vector<std::string> seen;
+  const std::string example = "e.g. --sensor-noise q=2e-6,rate=1e-5 (defaults: " + sensorNoiseText(SensorNoise{}, false) + ")";
+  for (const std::string& item : items) {
+    const std::size_t eq = item.find('=');
+    const std::string key = item.substr(0, eq);
+    const auto c = std::find_if(kSensorChannels.begin(), kSensorChannels.end(),
+                                [&](const SensorChannel& ch) { return key == ch.key; });
+    if (eq == std::string::npos || c == kSensorChannels.end())
+      throw InputError("--sensor-noise", "\"" + item + "\"",
+                       "not KEY=SD with KEY one of q, dq, position, attitude, velocity, rate (or the whole option "
+                       "\"default\"); " + example);
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      throw InputError("--sensor-noise", "\"" + item + "\"", key + " is given twice; name each channel once");
+    seen.push_back(key);
+    const std::string value = item.substr(eq + 1);
+    double sd = 0.0;
+    std::size_t used = 0;
+    try {
+      sd = std::stod(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != value.size() || !std::isfinite(sd) || sd < 0.0 || sd > kMaxSensorSd)
+      throw InputError("--sensor-noise", "\"" + item + "\"",
+                       "the sd must be a number in [0, " + shortNumber(kMaxSensorSd) + "] " + c->unit + "; " + example);
+    noise.*(c->sd) = sd;
+  }
+  return noise;
+}
 
 std::string failedLimits(const SimulationReport& r) {
   std::string out;
@@ -123,6 +188,8 @@ int runSimulate(const SimulateOptions& opt) {
     throw InputError("--servo", "", shortNumber(opt.servo) + " rad/s at --step " + shortNumber(opt.step) +
                                         " s: w h = " + shortNumber(opt.servo * opt.step) +
                                         " must be at most 1 (RK4 of the servo is unstable beyond ~2.8)");
+  const std::optional<SensorNoise> sensor =
+      opt.sensor_noise.empty() ? std::nullopt : std::optional<SensorNoise>(parseSensorNoise(opt.sensor_noise));
   // Prepared before the simulation: a folder that cannot be written is refused first.
   std::unique_ptr<OutputFolder> record;
   if (!opt.record.empty()) {
@@ -138,7 +205,10 @@ int runSimulate(const SimulateOptions& opt) {
   options.servo_bandwidth_rad_s = opt.servo;
   SimulationReport report = simulateTrajectory(mission, *scene.model, *scene.world, file, opt.trajectory, options);
   if (record) {
-    addMeasurementNoise(report.record, opt.noise, opt.noise_seed);
+    if (sensor)
+      addSensorNoise(report.record, *sensor, opt.noise_seed);
+    else
+      addMeasurementNoise(report.record, opt.noise, opt.noise_seed);
     record->write(std::filesystem::path(opt.record).filename().string(), trajectoryCsv(report.record, true));
     record->commit();
   }
@@ -185,10 +255,24 @@ void setupSimulate(CLI::App& app, int& exit_code) {
   auto* noise = sub->add_option("--noise", opt->noise,
                                 "measurement noise on the record: sd as a fraction of each channel's RMS (e.g. 0.01)")
                     ->check(finiteIn(0.0, 1.0));
-  auto* seed = sub->add_option("--noise-seed", opt->noise_seed, "seed of the measurement noise (default 1)");
+  auto* sensor = sub->add_option("--sensor-noise", opt->sensor_noise,
+                                 "sensor noise on the record instead: white, one sd in physical units per channel\n"
+                                 "class, the same for every joint and component: q (rad), dq (rad/s), position (m),\n"
+                                 "attitude (rad, a small rotation about each base axis), velocity (m/s), rate (rad/s).\n"
+                                 "default: " + sensorNoiseText(SensorNoise{}, true) + "\n"
+                                 "(the sensors of docs/identify.md at 100 Hz); KEY=SD,...: those with the named keys\n"
+                                 "changed (0 = exact)")
+                     ->type_name("default|KEY=SD,...")
+                     ->delimiter(',');
+  auto* seed = sub->add_option("--noise-seed", opt->noise_seed, "seed of the --noise or --sensor-noise (default 1)");
   noise->needs("--record");
-  seed->needs("--noise");
-  sub->callback([opt, &exit_code] { exit_code = runSimulate(*opt); });
+  sensor->needs("--record");
+  sensor->excludes(noise);
+  sub->callback([opt, noise, sensor, seed, &exit_code] {
+    if (seed->count() > 0 && noise->count() == 0 && sensor->count() == 0)
+      throw InputError("--noise-seed", "", "seeds the noise of --noise or --sensor-noise; give one of them");
+    exit_code = runSimulate(*opt);
+  });
 }
 
 }  // namespace rnsplan::cli
