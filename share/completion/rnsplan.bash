@@ -10,6 +10,7 @@ _rnsplan() {
   fi
   case $prev in
     -o|--output|--junit|--bench-json|--record) COMPREPLY=($(compgen -f -- "$cur")); return ;;
+    --sensor-noise) COMPREPLY=($(compgen -W "default" -- "$cur")); return ;;
     --seed|--time-limit|--dt|-j|--bench|--q|--step|--servo|--noise|--noise-seed|--unknown|--duration|--harmonics|--period|--evaluations|--samples|--always-fraction|--never-margin) return ;;
   esac
   local opts
@@ -17,7 +18,7 @@ _rnsplan() {
     plan) opts="-o --output --seed --time-limit --dt -q --quiet --help" ;;
     check) opts="--help" ;;
     inspect) opts="--q --frames --json --strict --help" ;;
-    simulate) opts="--json --step --servo --record --noise --noise-seed --help" ;;
+    simulate) opts="--json --step --servo --record --noise --sensor-noise --noise-seed --help" ;;
     identify) opts="--unknown -o --output --json --design --duration --harmonics --period --evaluations --seed --help" ;;
     regress) opts="-j --junit --bench --bench-json -o --help" ;;
     control) opts="-o --output --quiet --help" ;;
