@@ -1,5 +1,5 @@
 // `rnsplan simulate MISSION.json TRAJECTORY.csv [--step S] [--json] [--record FILE [--noise F |
-// --sensor-noise KEY=SD,...] [--noise-seed N]]`: the independent dynamic check of a trajectory
+// --sensor-noise default|KEY=SD,...] [--noise-seed N]]`: the independent dynamic check of a trajectory
 // (planners/trajectory_simulation.hpp), printed as a report; optionally the simulated motion
 // written as a record for `identify`, with seeded measurement noise, relative or a sensor's in
 // physical units (identify/motion_record.hpp).
@@ -61,7 +61,7 @@ constexpr std::array<SensorChannel, 6> kSensorChannels{{{"q", "rad", &SensorNois
                                                          {"velocity", "m/s", &SensorNoise::velocity_m_s},
                                                          {"rate", "rad/s", &SensorNoise::rate_rad_s}}};
 
-// "q=2e-06 rad, dq=0.0001 rad/s, ..." of a noise model.
+// "q=2e-06 rad, dq=0.0003 rad/s, ..." of a noise model (units or not).
 std::string sensorNoiseText(const SensorNoise& noise, bool units) {
   std::string out;
   for (const SensorChannel& c : kSensorChannels)
