@@ -725,16 +725,11 @@ std::string readText(const std::filesystem::path& path) {
 // The steps of scripts/digital-twin through the CLI, in `out`: a design of `duration` s on the
 // believed robot, its record on the true robot (with `record_options`, e.g. noise), identify
 // (with `identify_options`), the believed mission re-planned with the written URDF, and that
-// plan simulated on the true robot.
-struct TwinLoop {
-  test::CliRun identify, replanned;  // replanned: simulate --json on the true robot
-  std::string identified_urdf;
-};
-
-TwinLoop runTwinLoop(const std::string& out, const std::string& duration, const std::string& record_options,
-                     const std::string& identify_options) {
+// plan simulated on the true robot (the returned run, simulate --json). identify writes into
+// out/id.
+test::CliRun runTwinLoop(const std::string& out, const std::string& duration, const std::string& record_options,
+                         const std::string& identify_options) {
   const std::string believed = twinMission("believed");
-  TwinLoop loop;
   const test::CliRun design = test::runCli("identify " + believed + " --design --duration " + duration + " -o " + out +
                                            "/design");
   EXPECT_EQ(design.exit_code, 0) << design.output();
@@ -742,16 +737,15 @@ TwinLoop runTwinLoop(const std::string& out, const std::string& duration, const 
   const test::CliRun record = test::runCli("simulate " + twinMission("true") + " " + out + "/design/trajectory.csv --record " +
                                            out + "/record.csv " + record_options);
   EXPECT_TRUE(std::filesystem::exists(out + "/record.csv")) << record.output();
-  loop.identify = test::runCli("identify " + believed + " " + out + "/record.csv " + identify_options + " -o " + out + "/id");
-  EXPECT_EQ(loop.identify.exit_code, 0) << loop.identify.output();
-  loop.identified_urdf = out + "/id/servicer7-payload.urdf";
+  const test::CliRun id =
+      test::runCli("identify " + believed + " " + out + "/record.csv " + identify_options + " -o " + out + "/id");
+  EXPECT_EQ(id.exit_code, 0) << id.output();
   std::string mission = readText(believed);
   mission.replace(mission.find("../../robots/servicer7-payload/servicer7-payload.urdf"),
                   std::string("../../robots/servicer7-payload/servicer7-payload.urdf").size(), "servicer7-payload.urdf");
   std::ofstream(out + "/id/replan.json") << mission;
   EXPECT_EQ(test::runCli("plan " + out + "/id/replan.json -q -o " + out + "/replan").exit_code, 0);
-  loop.replanned = test::runCli("simulate " + twinMission("true") + " " + out + "/replan/trajectory.csv --json");
-  return loop;
+  return test::runCli("simulate " + twinMission("true") + " " + out + "/replan/trajectory.csv --json");
 }
 
 double attitudeError(const test::CliRun& simulate_json) {
@@ -771,17 +765,17 @@ TEST(IdentifyCli, TheDigitalTwinLoopRecoversThePayloadAndTheReplanIsReactionless
   EXPECT_EQ(wrong.exit_code, 1) << wrong.output();
   EXPECT_GT(attitudeError(wrong), 1e-3);
 
-  const TwinLoop loop = runTwinLoop(out, "10", "", "");
+  const test::CliRun replanned = runTwinLoop(out, "10", "", "");
   const nlohmann::json report = nlohmann::json::parse(readText(out + "/id/identification.json"));
   EXPECT_EQ(report["identifiable"], 10);
-  const RobotModel identified = loadUrdfFile(loop.identified_urdf);
+  const RobotModel identified = loadUrdfFile(out + "/id/servicer7-payload.urdf");
   const RobotModel real = loadUrdfFile(std::string(RNSPLAN_SOURCE_DIR) +
                                        "/robots/servicer7-payload/servicer7-payload-true.urdf");
   const InertialParameters phi = inertialParameters(identified.frames()[*identified.findFrame("payload")].inertia);
   const InertialParameters phi_true = inertialParameters(real.frames()[*real.findFrame("payload")].inertia);
   EXPECT_LE((phi - phi_true).norm(), 1e-6 * phi_true.norm()) << phi.transpose() << "\n" << phi_true.transpose();
-  EXPECT_EQ(loop.replanned.exit_code, 0) << loop.replanned.output();
-  EXPECT_LT(attitudeError(loop.replanned), 1e-6);
+  EXPECT_EQ(replanned.exit_code, 0) << replanned.output();
+  EXPECT_LT(attitudeError(replanned), 1e-6);
 }
 
 TEST(IdentifyCli, TheLoopUnderDefaultSensorNoiseMeetsTheAttitudeTolerance) {
@@ -791,12 +785,13 @@ TEST(IdentifyCli, TheLoopUnderDefaultSensorNoiseMeetsTheAttitudeTolerance) {
   // seeds 1-5 all within 5e-7 in docs/identify.md), and the payload's mass lies within 4 of its
   // reported sd of the true 30 kg.
   test::TempDir dir("identify_sensor_loop");
-  const TwinLoop loop = runTwinLoop(dir.path().string(), "60", "--sensor-noise default --noise-seed 1", "--period 60");
+  const test::CliRun replanned =
+      runTwinLoop(dir.path().string(), "60", "--sensor-noise default --noise-seed 1", "--period 60");
   const nlohmann::json report = nlohmann::json::parse(readText(dir.path() / "id" / "identification.json"));
   const nlohmann::json& link = report["links"][0];
   EXPECT_LE(std::abs(link["mass_kg"].get<double>() - 30.0), 4.0 * link["sd"]["mass_kg"].get<double>()) << link.dump();
-  EXPECT_EQ(loop.replanned.exit_code, 0) << loop.replanned.output();
-  EXPECT_LT(attitudeError(loop.replanned), 1e-6);
+  EXPECT_EQ(replanned.exit_code, 0) << replanned.output();
+  EXPECT_LT(attitudeError(replanned), 1e-6);
 }
 
 TEST(IdentifyCli, SensorNoiseGoesOnItsChannelsAndBadValuesAreRefused) {
