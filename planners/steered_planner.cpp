@@ -60,7 +60,10 @@ struct Context {
   RnsScratch scratch;
   RnsSteering steering;
   std::uint64_t work = 0;
-  double best_goal = INFINITY;  // smallest normalized goal error seen (<= 1 inside)
+  // Smallest normalized goal error (<= 1 inside) of a configuration reached from the start (a
+  // start-tree node or a goal-directed run's step): how close the search came. The goal tree's
+  // configurations, grown from goal configurations, do not count.
+  double best_goal = INFINITY;
   std::uint64_t steers = 0, steer_failures = 0, blocked = 0, goal_samples = 0, goal_failures = 0;
   // Smallest base rotation (rad) of the straight joint path from the start to a goal
   // configuration: what the joint loops of a reactionless path to it must undo.
@@ -95,7 +98,11 @@ struct Context {
     return withinBounds(x) && req.collision_free(req.system->fullFromDriven(scratch, x));
   }
   double goalError(const Eigen::VectorXd& x) {
-    const double e = req.goal->errors(scratch.ws, req.system->fullFromDriven(scratch, x)).normalized;
+    return req.goal->errors(scratch.ws, req.system->fullFromDriven(scratch, x)).normalized;
+  }
+  // goalError of a configuration reached from the start, kept in best_goal.
+  double reachedGoalError(const Eigen::VectorXd& x) {
+    const double e = goalError(x);
     best_goal = std::min(best_goal, e);
     return e;
   }
@@ -172,6 +179,7 @@ struct Context {
     if (!a_in || b == req.start || start_parent.count(kb) > 0) return;
     start_parent.emplace(kb, a);
     start_tree.push_back(b);
+    reachedGoalError(b);
     // Every kControllerEvery-th new start-tree configuration also starts a goal-directed run:
     // the tree spreads over the configurations reachable without disturbing the attitude, and
     // the controller's basin differs from one to the next.
@@ -197,7 +205,7 @@ struct Context {
       if (!valid(x.head(na))) return false;
       nodes.push_back(x.head(na));
       rates.push_back(field(x).head(na));
-      if (goalError(x.head(na)) <= TaskGoal::kIkAccept) {
+      if (reachedGoalError(x.head(na)) <= TaskGoal::kIkAccept) {
         reached = true;
         break;
       }
@@ -398,7 +406,7 @@ SteeredPlanResult planTaskSteered(const SteeredPlanRequest& req) {
   pdef->addStartState(start);
   auto goal = std::make_shared<Goal>(si, ctx, req.seed * 2654435761u + 17u);
   pdef->setGoal(goal);
-  if (goal->isSatisfied(start.get())) {
+  if (ctx.reachedGoalError(req.start) <= 1.0) {
     result.solved = true;
     result.planning_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
     return result;
