@@ -8,6 +8,25 @@
 #include "dynamics/rns.hpp"
 
 namespace rnsplan {
+namespace {
+
+// Weighted least-norm metric (inverseSqrtMetric, after Chan & Dubey 1995): a joint's weight
+// rises over the outer kLimitZone..1 of its half range from the middle (kLimitZoneWidth =
+// 1 - kLimitZone, written out so the quotient is the same double), quadratically, to
+// 1 + kLimitPenalty at the limit, so the laws slow a joint ~10x there and the others take over.
+constexpr double kLimitZone = 0.8;
+constexpr double kLimitZoneWidth = 0.2;
+constexpr double kLimitPenalty = 100.0;
+// Smallest reach L_j used in the metric, m: a joint with (almost) nothing beyond it would
+// otherwise get an unbounded inverse weight.
+constexpr double kMinSpeedWeight = 1e-3;
+// Damping of the task laws' least squares, relative to the mean eigenvalue of A A^T (Nakamura &
+// Hanafusa 1986): the gain sigma / (sigma^2 + mu) of a direction with singular value sigma is at
+// most 1 / (2 sqrt(mu)), 50 times that of a mean direction, and a well-conditioned solution
+// changes by ~1e-4 relative.
+constexpr double kTaskDamping = 1e-4;
+
+}  // namespace
 
 std::vector<double> jointReach(const RobotModel& model) {
   // reach[b]: largest distance from body b's origin to anything in its subtree, bounded by
@@ -63,7 +82,7 @@ RnsSystem::RnsSystem(const RobotModel& model, JointSplit split, Eigen::VectorXd 
     const bool prismatic = model.jointBody(j).joint_type == JointType::Prismatic;
     const double own = prismatic ? 1.0 : reach[j];
     // Revolute: a point at distance r from the axis moves with |dq| r; prismatic: |dq|.
-    speed_weight_(k) = std::max(own, 1e-3) * (1.0 + subtree[j + 1] / model.totalMass());
+    speed_weight_(k) = std::max(own, kMinSpeedWeight) * (1.0 + subtree[j + 1] / model.totalMass());
   }
 }
 
@@ -225,12 +244,10 @@ Eigen::VectorXd RnsSystem::normalize(const Eigen::VectorXd& dstate, double gain)
 Eigen::VectorXd RnsSystem::inverseSqrtMetric(const Eigen::VectorXd& state) const {
   Eigen::VectorXd w(numDriven());
   for (int k = 0; k < numDriven(); ++k) {
-    // Penalty on the outer fifth of the range, rising to kLimitPenalty at the limit.
-    constexpr double kLimitPenalty = 100.0;
     const double mid = 0.5 * (lower_(k) + upper_(k)), half = 0.5 * (upper_(k) - lower_(k));
     const double x = half > 0.0 ? std::abs(state(k) - mid) / half : 0.0;
-    const double p = x > 0.8 ? std::pow(std::min(x - 0.8, 0.2) / 0.2, 2) : 0.0;
-    w(k) = 1.0 / (std::max(speed_weight_(k), 1e-3) * std::sqrt(1.0 + kLimitPenalty * p));
+    const double p = x > kLimitZone ? std::pow(std::min(x - kLimitZone, kLimitZoneWidth) / kLimitZoneWidth, 2) : 0.0;
+    w(k) = 1.0 / (std::max(speed_weight_(k), kMinSpeedWeight) * std::sqrt(1.0 + kLimitPenalty * p));
   }
   return w;
 }
@@ -278,7 +295,7 @@ Eigen::VectorXd RnsSystem::towardTask(RnsScratch& s, const Eigen::VectorXd& stat
     drivenField(s, state.head(na), Eigen::VectorXd::Zero(na), unused, &Pi);
     const Eigen::MatrixXd A = J_eff * Pi;
     Eigen::MatrixXd G = A * A.transpose();
-    G.diagonal().array() += 1e-4 * std::max(G.trace() / std::max<Eigen::Index>(1, G.rows()), 1e-12);
+    G.diagonal().array() += kTaskDamping * std::max(G.trace() / std::max<Eigen::Index>(1, G.rows()), 1e-12);
     return normalize(stateRates(s, Pi * (A.transpose() * G.ldlt().solve(e))), gain);
   }
   const Eigen::VectorXd w = inverseSqrtMetric(state);
@@ -288,7 +305,7 @@ Eigen::VectorXd RnsSystem::towardTask(RnsScratch& s, const Eigen::VectorXd& stat
   const Eigen::MatrixXd A = (J_eff * w.asDiagonal()) * P;
   Eigen::MatrixXd G = A * A.transpose();
   const double scale = std::max(G.trace() / std::max<Eigen::Index>(1, G.rows()), 1e-12);
-  G.diagonal().array() += 1e-4 * scale;
+  G.diagonal().array() += kTaskDamping * scale;
   const Eigen::VectorXd y = A.transpose() * G.ldlt().solve(e);
   return normalize(stateRates(s, y.cwiseProduct(w)), gain);
 }
