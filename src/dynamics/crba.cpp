@@ -7,6 +7,7 @@
 namespace rnsplan {
 
 void compositeInertias(const RobotModel& model, Workspace& ws) {
+  checkWorkspace(model, ws, "compositeInertias");
   for (int i = 0; i < model.numBodies(); ++i) {
     const MassProperties& mp = model.body(i).inertia;
     const Eigen::Matrix3d& R = ws.R_0B[i];
@@ -21,11 +22,14 @@ void compositeInertias(const RobotModel& model, Workspace& ws) {
 }
 
 void baseInertiaRows(const RobotModel& model, Workspace& ws) {
+  checkWorkspace(model, ws, "baseInertiaRows");
   ws.Hb = ws.composite[0].matrix();
   for (int j = 0; j < model.numJoints(); ++j) ws.Hbm.col(j) = ws.composite[j + 1] * Vector6d(ws.S.col(j));
 }
 
 const Eigen::MatrixXd& crba(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q) {
+  checkWorkspace(model, ws, "crba");
+  checkJointVector(model, "crba", "q", q.size());
   forwardKinematics(model, ws, q);
   compositeInertias(model, ws);
   baseInertiaRows(model, ws);

@@ -114,6 +114,10 @@ RobotModel scaledMassModel(const RobotModel& robot, const std::vector<double>& s
 Eigen::VectorXd fixedRootInverseDynamics(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q,
                                          const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,
                                          const Eigen::Vector3d& gravity) {
+  checkWorkspace(model, ws, "fixedRootInverseDynamics");
+  checkJointVector(model, "fixedRootInverseDynamics", "q", q.size());
+  checkJointVector(model, "fixedRootInverseDynamics", "dq", dq.size());
+  checkJointVector(model, "fixedRootInverseDynamics", "ddq", ddq.size());
   Vector6d root_acceleration = Vector6d::Zero();
   root_acceleration.head<3>() = -gravity;
   return rnea(model, ws, q, Vector6d::Zero(), dq, root_acceleration, ddq).tail(model.numJoints());
@@ -132,7 +136,12 @@ Eigen::VectorXd flexibleForwardDynamics(const RobotModel& model, Workspace& ws,
                                         const std::vector<FlexibleBaseSpec::Spring>& springs,
                                         const Eigen::Vector3d& gravity, const FlexibleState& x,
                                         const Eigen::VectorXd& tau) {
+  checkWorkspace(model, ws, "flexibleForwardDynamics");
+  checkJointVector(model, "flexibleForwardDynamics", "x.q", x.q.size());
+  checkJointVector(model, "flexibleForwardDynamics", "x.dq", x.dq.size());
   const int N = model.numJoints();
+  checkArgumentSize("flexibleForwardDynamics", "tau", tau.size(), N - static_cast<Eigen::Index>(springs.size()),
+                    "one entry per actuated joint: the moving joints after the springs' coordinates");
   Eigen::VectorXd rhs(N);
   rhs << springForce(springs, x), tau;
   rhs -= fixedRootInverseDynamics(model, ws, x.q, x.dq, Eigen::VectorXd::Zero(N), gravity);
@@ -142,6 +151,9 @@ Eigen::VectorXd flexibleForwardDynamics(const RobotModel& model, Workspace& ws,
 
 void stepFlexible(const RobotModel& model, Workspace& ws, const std::vector<FlexibleBaseSpec::Spring>& springs,
                   const Eigen::Vector3d& gravity, const TorqueLaw& torque, double t, double dt, FlexibleState& x) {
+  checkWorkspace(model, ws, "stepFlexible");
+  checkJointVector(model, "stepFlexible", "x.q", x.q.size());
+  checkJointVector(model, "stepFlexible", "x.dq", x.dq.size());
   const auto rate = [&](double s, const FlexibleState& y) {
     FlexibleState d;
     d.q = y.dq;
@@ -162,7 +174,10 @@ void stepFlexible(const RobotModel& model, Workspace& ws, const std::vector<Flex
 Eigen::VectorXd staticDeflection(const RobotModel& model, Workspace& ws,
                                  const std::vector<FlexibleBaseSpec::Spring>& springs,
                                  const Eigen::Vector3d& gravity, const Eigen::VectorXd& q_joints) {
+  checkWorkspace(model, ws, "staticDeflection");
   const int N = model.numJoints(), k = static_cast<int>(springs.size());
+  checkArgumentSize("staticDeflection", "q_joints", q_joints.size(), N - k,
+                    "one entry per actuated joint: the moving joints after the springs' coordinates");
   Eigen::VectorXd q(N);
   q << Eigen::VectorXd::Zero(k), q_joints;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(N);

@@ -14,6 +14,7 @@ Eigen::Vector3d basePositionForCom(const Workspace& ws, const Eigen::Matrix3d& R
 }
 
 Vector6d totalMomentum(const Workspace& ws, const Vector6d& nu0, const Eigen::VectorXd& dq) {
+  checkArgumentSize("totalMomentum", "dq", dq.size(), ws.n, "one entry per moving joint of the workspace's robot");
   return ws.Hb * nu0 + ws.Hbm * dq;
 }
 
@@ -26,6 +27,10 @@ Vector6d momentumInInertialFrame(const Eigen::Isometry3d& X_IB, const Vector6d& 
 
 void zeroMomentumInverseDynamics(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q,
                                  const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq, Eigen::VectorXd& tau) {
+  checkWorkspace(model, ws, "zeroMomentumInverseDynamics");
+  checkJointVector(model, "zeroMomentumInverseDynamics", "q", q.size());
+  checkJointVector(model, "zeroMomentumInverseDynamics", "dq", dq.size());
+  checkJointVector(model, "zeroMomentumInverseDynamics", "ddq", ddq.size());
   forwardKinematics(model, ws, q);
   compositeInertias(model, ws);
   baseInertiaRows(model, ws);
@@ -38,9 +43,12 @@ void zeroMomentumInverseDynamics(const RobotModel& model, Workspace& ws, const E
 
 Eigen::Quaterniond integrateBaseAttitude(const RobotModel& model, Workspace& ws, const JointPath& path,
                                          double s0, double s1, int steps, const Eigen::Quaterniond& q_IB) {
+  checkWorkspace(model, ws, "integrateBaseAttitude");
   Eigen::VectorXd q, dq;
   const auto omega = [&](double s) {
     path(s, q, dq);
+    checkJointVector(model, "integrateBaseAttitude", "q from path", q.size());
+    checkJointVector(model, "integrateBaseAttitude", "dq from path", dq.size());
     angularCoupling(model, ws, q);
     return baseAngularVelocity(ws, dq);
   };
@@ -73,6 +81,10 @@ Eigen::Isometry3d FreeFloatingState::basePose() const {
 
 const Eigen::VectorXd& forwardDynamics(const RobotModel& model, Workspace& ws,
                                        const FreeFloatingState& x, const Eigen::VectorXd& tau) {
+  checkWorkspace(model, ws, "forwardDynamics");
+  checkJointVector(model, "forwardDynamics", "x.q", x.q.size());
+  checkJointVector(model, "forwardDynamics", "x.dq", x.dq.size());
+  checkJointVector(model, "forwardDynamics", "tau", tau.size());
   const int n = model.numJoints();
   const Eigen::VectorXd& bias = rnea(model, ws, x.q, x.nu0, x.dq, Vector6d::Zero(), ws.zero_joint_accelerations);
   ws.rhs = -bias;
@@ -124,6 +136,10 @@ FreeFloatingState advance(const FreeFloatingState& x, const Derivative& d, doubl
 
 void stepFreeFloating(const RobotModel& model, Workspace& ws, FreeFloatingState& x,
                       const Eigen::VectorXd& tau, double dt) {
+  checkWorkspace(model, ws, "stepFreeFloating");
+  checkJointVector(model, "stepFreeFloating", "x.q", x.q.size());
+  checkJointVector(model, "stepFreeFloating", "x.dq", x.dq.size());
+  checkJointVector(model, "stepFreeFloating", "tau", tau.size());
   const Derivative k1 = derivative(model, ws, x, tau);
   const Derivative k2 = derivative(model, ws, advance(x, k1, 0.5 * dt), tau);
   const Derivative k3 = derivative(model, ws, advance(x, k2, 0.5 * dt), tau);

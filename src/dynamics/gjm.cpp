@@ -7,6 +7,8 @@
 namespace rnsplan {
 
 const Matrix6Xd& baseTwistMap(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q) {
+  checkWorkspace(model, ws, "baseTwistMap");
+  checkJointVector(model, "baseTwistMap", "q", q.size());
   angularCoupling(model, ws, q);
   ws.Hb_ldlt.compute(ws.Hb);
   ws.Jbm = ws.Hb_ldlt.solve(ws.Hbm);
@@ -16,6 +18,9 @@ const Matrix6Xd& baseTwistMap(const RobotModel& model, Workspace& ws, const Eige
 
 const Matrix6Xd& generalizedJacobian(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q,
                                      int frame) {
+  checkWorkspace(model, ws, "generalizedJacobian");
+  checkJointVector(model, "generalizedJacobian", "q", q.size());
+  checkIndex("generalizedJacobian", "frame", frame, static_cast<Eigen::Index>(model.frames().size()), "model.frames()");
   baseTwistMap(model, ws, q);
   const Eigen::Vector3d p_F = framePoseInBase(model, ws, frame).translation();
   // Base part: v_F = v0 + w0 x p_F, w_F = w0, applied to nu0 = Jbm dq.

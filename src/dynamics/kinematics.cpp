@@ -24,6 +24,8 @@ Eigen::Matrix3d rotationAboutUnitAxis(const Eigen::Vector3d& u, double angle) {
 }  // namespace
 
 void forwardKinematics(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q) {
+  checkWorkspace(model, ws, "forwardKinematics");
+  checkJointVector(model, "forwardKinematics", "q", q.size());
   ws.R_0B[0].setIdentity();
   ws.p_0B[0].setZero();
   for (int i = 1; i < model.numBodies(); ++i) {
@@ -47,6 +49,7 @@ void forwardKinematics(const RobotModel& model, Workspace& ws, const Eigen::Vect
 }
 
 Eigen::Isometry3d bodyPoseInBase(const Workspace& ws, int body) {
+  checkIndex("bodyPoseInBase", "body", body, static_cast<Eigen::Index>(ws.R_0B.size()), "bodies of the workspace's robot");
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = ws.R_0B[body];
   X.translation() = ws.p_0B[body];
@@ -54,6 +57,8 @@ Eigen::Isometry3d bodyPoseInBase(const Workspace& ws, int body) {
 }
 
 Eigen::Isometry3d framePoseInBase(const RobotModel& model, const Workspace& ws, int frame) {
+  checkWorkspace(model, ws, "framePoseInBase");
+  checkIndex("framePoseInBase", "frame", frame, static_cast<Eigen::Index>(model.frames().size()), "model.frames()");
   const Frame& f = model.frames()[frame];
   return bodyPoseInBase(ws, f.body) * f.X_BF;
 }

@@ -9,6 +9,10 @@ namespace rnsplan {
 const Eigen::VectorXd& rnea(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q,
                             const Vector6d& nu0, const Eigen::VectorXd& dq, const Vector6d& dnu0,
                             const Eigen::VectorXd& ddq) {
+  checkWorkspace(model, ws, "rnea");
+  checkJointVector(model, "rnea", "q", q.size());
+  checkJointVector(model, "rnea", "dq", dq.size());
+  checkJointVector(model, "rnea", "ddq", ddq.size());
   forwardKinematics(model, ws, q);
   compositeInertias(model, ws);
   ws.v[0] = nu0;

@@ -18,6 +18,8 @@ constexpr double kFullRankGramRatio = 1e-8;
 }  // namespace
 
 const Matrix3Xd& angularCoupling(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q) {
+  checkWorkspace(model, ws, "angularCoupling");
+  checkJointVector(model, "angularCoupling", "q", q.size());
   forwardKinematics(model, ws, q);
   compositeInertias(model, ws);
   baseInertiaRows(model, ws);
@@ -30,6 +32,8 @@ const Matrix3Xd& angularCoupling(const RobotModel& model, Workspace& ws, const E
 }
 
 const Eigen::MatrixXd& rnsProjector(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q) {
+  checkWorkspace(model, ws, "rnsProjector");
+  checkJointVector(model, "rnsProjector", "q", q.size());
   angularCoupling(model, ws, q);
   ws.coupling_singular_values.setZero();
   ws.coupling_rank = 0;
@@ -74,6 +78,8 @@ const Eigen::MatrixXd& rnsProjector(const RobotModel& model, Workspace& ws, cons
 }
 
 Eigen::MatrixXd rnsBasis(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q) {
+  checkWorkspace(model, ws, "rnsBasis");
+  checkJointVector(model, "rnsBasis", "q", q.size());
   rnsProjector(model, ws, q);
   if (model.numJoints() == 0) return Eigen::MatrixXd(0, 0);
   const Eigen::JacobiSVD<Eigen::MatrixXd> full(Eigen::MatrixXd(ws.Hbar), Eigen::ComputeFullV);
@@ -81,6 +87,7 @@ Eigen::MatrixXd rnsBasis(const RobotModel& model, Workspace& ws, const Eigen::Ve
 }
 
 Eigen::Vector3d baseAngularVelocity(const Workspace& ws, const Eigen::VectorXd& dq) {
+  checkArgumentSize("baseAngularVelocity", "dq", dq.size(), ws.n, "one entry per moving joint of the workspace's robot");
   return -ws.Hw.ldlt().solve(ws.Hbar * dq);
 }
 

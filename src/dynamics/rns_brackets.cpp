@@ -32,13 +32,18 @@ struct SubsetRns {
   double dH_norm = 0.0;             // sqrt(sum_k |dH_k|_F^2)
 };
 
-SubsetRns subsetRns(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q, const std::vector<int>& joints) {
+// function: the public entry point, for the messages of its argument checks.
+SubsetRns subsetRns(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q, const std::vector<int>& joints,
+                    const char* function) {
+  checkWorkspace(model, ws, function);
+  checkJointVector(model, function, "q", q.size());
   const int n = model.numJoints();
   std::vector<bool> seen(n, false);
   for (int j : joints) {
-    if (j < 0 || j >= n || seen[j])
-      throw std::invalid_argument("bracket analysis: joint index " + std::to_string(j) +
-                                  (j >= 0 && j < n ? " repeated" : " outside 0.." + std::to_string(n - 1)));
+    checkIndex(function, "an entry of joints", j, n, "the moving joints");
+    if (seen[j])
+      throw std::invalid_argument(std::string(function) + ": joints lists joint " + std::to_string(j) +
+                                  " twice (each moving joint at most once)");
     seen[j] = true;
   }
   std::vector<Matrix3Xd> dHbar;
@@ -71,9 +76,7 @@ SubsetRns subsetRns(const RobotModel& model, Workspace& ws, const Eigen::VectorX
 // Columns [X_a, X_b], a < b, of the fields X_a = P basis.col(a), from
 // dP_k x = -Hbar^+ dH_k P x - P dH_k^T Hbar^+T x (the constant-rank pseudoinverse derivative).
 Eigen::MatrixXd bracketsOf(const SubsetRns& s, const Eigen::MatrixXd& basis) {
-  if (basis.rows() != s.m)
-    throw std::invalid_argument("rnsBrackets: basis has " + std::to_string(basis.rows()) + " rows, expected " +
-                                std::to_string(s.m) + " (one per moving joint)");
+  checkArgumentSize("rnsBrackets", "basis.rows()", basis.rows(), s.m, "one row per entry of joints");
   const int p = static_cast<int>(basis.cols());
   const Eigen::MatrixXd X = s.P * basis;  // the fields at q
   // DX[a] (m x m): column k = dP_k basis.col(a) = d X_a / d q_k.
@@ -98,10 +101,9 @@ Eigen::MatrixXd bracketsOf(const SubsetRns& s, const Eigen::MatrixXd& basis) {
 
 void angularCouplingDerivatives(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q,
                                 std::vector<Matrix3Xd>& dHbar) {
+  checkWorkspace(model, ws, "angularCouplingDerivatives");
+  checkJointVector(model, "angularCouplingDerivatives", "q", q.size());
   const int n = model.numJoints();
-  if (q.size() != n)
-    throw std::invalid_argument("angularCouplingDerivatives: q has size " + std::to_string(q.size()) + ", robot \"" +
-                                model.name() + "\" has " + std::to_string(n) + " moving joints");
   angularCoupling(model, ws, q);
   dHbar.resize(n);
   const Eigen::Vector3d& c = ws.com;
@@ -144,12 +146,12 @@ void angularCouplingDerivatives(const RobotModel& model, Workspace& ws, const Ei
 
 Eigen::MatrixXd rnsBrackets(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q,
                             const std::vector<int>& joints, const Eigen::MatrixXd& basis) {
-  return bracketsOf(subsetRns(model, ws, q, joints), basis);
+  return bracketsOf(subsetRns(model, ws, q, joints, "rnsBrackets"), basis);
 }
 
 BracketAnalysis analyzeBrackets(const RobotModel& model, Workspace& ws, const Eigen::VectorXd& q,
                                 const std::vector<int>& joints) {
-  const SubsetRns s = subsetRns(model, ws, q, joints);
+  const SubsetRns s = subsetRns(model, ws, q, joints, "analyzeBrackets");
   BracketAnalysis out;
   out.n = s.m;
   out.rns_dimension = s.m - s.rank;

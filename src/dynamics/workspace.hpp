@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dynamics/spatial.hpp"
+#include "model/argument_checks.hpp"
 #include "model/robot_model.hpp"
 
 namespace rnsplan {
@@ -76,5 +77,12 @@ struct Workspace {
   Eigen::VectorXd rhs;
   Eigen::VectorXd acceleration;
 };
+
+// Entry check of every algorithm taking a model and a workspace: the workspace was made for a
+// robot with model's moving joints (its buffers have one slot per body and joint).
+inline void checkWorkspace(const RobotModel& model, const Workspace& ws, const char* function) {
+  checkArgumentSize(function, "ws (its moving joints)", ws.n, model.numJoints(),
+                    "make it with Workspace(model) for this robot");
+}
 
 }  // namespace rnsplan
