@@ -4,7 +4,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <iomanip>
 #include <numeric>
 #include <random>
@@ -174,10 +173,6 @@ std::string shippedRobotPath(const std::string& name) {
   return std::string(RNSPLAN_SOURCE_DIR) + "/robots/" + name + "/" + name + ".urdf";
 }
 
-std::optional<RobotModel> loadShippedRobot(const std::string& name) {
-  const std::string path = shippedRobotPath(name);
-  if (!std::filesystem::exists(path)) return std::nullopt;
-  return loadUrdfFile(path);
-}
+RobotModel loadShippedRobot(const std::string& name) { return loadUrdfFile(shippedRobotPath(name)); }
 
 }  // namespace rnsplan::test

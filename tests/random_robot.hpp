@@ -52,9 +52,9 @@ RandomRobot randomRobot(std::uint32_t seed, const RandomRobotSpec& spec = {});
 // A URDF file name of a shipped robot: RNSPLAN_SOURCE_DIR "/robots/<name>/<name>.urdf".
 std::string shippedRobotPath(const std::string& name);
 
-// The shipped robot, or nullopt when its file does not exist (yet: robots are written in
-// parallel). A file that exists but fails to load throws, so a broken robot fails the test.
-std::optional<RobotModel> loadShippedRobot(const std::string& name);
+// The shipped robot. A missing or broken file throws (InputError naming the path), so the test
+// that needs it fails instead of passing without it.
+RobotModel loadShippedRobot(const std::string& name);
 
 // A 100 kg box base with five axisymmetric rotors "w0".."w4" (continuous joints through their
 // CoMs, along their symmetry axes, in five different directions, no limits): turning a rotor
@@ -68,9 +68,3 @@ inline const std::vector<std::string>& shippedRobotNames() {
 }
 
 }  // namespace rnsplan::test
-
-// Declares `std::optional<RobotModel> var` holding the shipped robot `name`, or skips the test
-// when the file is not there. Use in a test body (GTEST_SKIP returns from it).
-#define RNSPLAN_LOAD_SHIPPED_OR_SKIP(var, name)                                          \
-  const std::optional<::rnsplan::RobotModel> var = ::rnsplan::test::loadShippedRobot(name); \
-  if (!var) GTEST_SKIP() << "robot file " << ::rnsplan::test::shippedRobotPath(name) << " not there yet"

@@ -185,8 +185,7 @@ class DynamicsOnRobot : public ::testing::TestWithParam<std::string> {
       urdf_ = randomCase(name).urdf;
       model_.emplace(loadUrdfString(urdf_, name + ".urdf"));
     } else {
-      model_ = test::loadShippedRobot(name);
-      if (!model_) GTEST_SKIP() << test::shippedRobotPath(name) << " not there yet";
+      model_.emplace(test::loadShippedRobot(name));
       std::ifstream in(test::shippedRobotPath(name));
       std::stringstream text;
       text << in.rdbuf();
@@ -1016,16 +1015,16 @@ TEST(Dynamics, RotorInertiaHasTheParallelAxisTermAndMatchesCrba) {
 // is bracket-generating. With arm_j3 fixed, base + two links has a 1-D RNS in R^2: a line field
 // is always integrable, so the reachable set is a curve (span 1 of 2).
 TEST(Brackets, PlanarThreeLinkSpansAndTwoLinkIsALeaf) {
-  RNSPLAN_LOAD_SHIPPED_OR_SKIP(model, "planar3");
-  Workspace ws(*model);
+  const RobotModel model = test::loadShippedRobot("planar3");
+  Workspace ws(model);
   std::mt19937 rng(3);
   for (int trial = 0; trial < 4; ++trial) {
-    const VectorXd q = trial == 0 ? VectorXd::Zero(3) : randomConfiguration(*model, rng);
-    const BracketAnalysis three = analyzeBrackets(*model, ws, q, {0, 1, 2});
+    const VectorXd q = trial == 0 ? VectorXd::Zero(3) : randomConfiguration(model, rng);
+    const BracketAnalysis three = analyzeBrackets(model, ws, q, {0, 1, 2});
     EXPECT_EQ(three.rns_dimension, 2);
     EXPECT_EQ(three.span_rank, 3) << "q " << q.transpose();
     EXPECT_GT(three.sigma_b, 0.0);
-    const BracketAnalysis two = analyzeBrackets(*model, ws, q, {0, 1});
+    const BracketAnalysis two = analyzeBrackets(model, ws, q, {0, 1});
     EXPECT_EQ(two.rns_dimension, 1);
     EXPECT_EQ(two.span_rank, 1);
     EXPECT_EQ(two.sigma_b, 0.0);
@@ -1055,15 +1054,15 @@ TEST(Brackets, SymmetricRotorsGiveAnIntegrableRns) {
 }
 
 TEST(Brackets, NoCouplingMeansNothingToCrossAndBadJointsThrow) {
-  RNSPLAN_LOAD_SHIPPED_OR_SKIP(model, "planar3");
-  Workspace ws(*model);
+  const RobotModel model = test::loadShippedRobot("planar3");
+  Workspace ws(model);
   const VectorXd q = VectorXd::Zero(3);
-  const BracketAnalysis none = analyzeBrackets(*model, ws, q, {});
+  const BracketAnalysis none = analyzeBrackets(model, ws, q, {});
   EXPECT_EQ(none.n, 0);
   EXPECT_EQ(none.span_rank, 0);
-  EXPECT_THROW(analyzeBrackets(*model, ws, q, {0, 0}), std::invalid_argument);
-  EXPECT_THROW(analyzeBrackets(*model, ws, q, {3}), std::invalid_argument);
-  EXPECT_THROW(rnsBrackets(*model, ws, q, {0, 1, 2}, MatrixXd::Identity(2, 2)), std::invalid_argument);
+  EXPECT_THROW(analyzeBrackets(model, ws, q, {0, 0}), std::invalid_argument);
+  EXPECT_THROW(analyzeBrackets(model, ws, q, {3}), std::invalid_argument);
+  EXPECT_THROW(rnsBrackets(model, ws, q, {0, 1, 2}, MatrixXd::Identity(2, 2)), std::invalid_argument);
 }
 
 }  // namespace

@@ -754,10 +754,9 @@ TEST(RepositoryMissions, PassSchemaParserAndRobotChecks) {
     for (const auto& entry : fs::recursive_directory_iterator(folder))
       if (entry.is_regular_file() && entry.path().extension() == ".json") files.push_back(entry.path().string());
   std::sort(files.begin(), files.end());
-  if (files.empty()) {
-    std::cout << "no missions under " << folder << " yet\n";
-    return;
-  }
+  // The repository ships 18 missions (missions/, missions/scaling/, missions/digital-twin/): a
+  // missing folder or a lost file fails here instead of checking nothing.
+  EXPECT_GE(files.size(), 18u) << folder;
   const std::map<std::string, std::string> verdicts = schemaVerdicts(files);
   for (const std::string& file : files) {
     SCOPED_TRACE(file);

@@ -529,5 +529,8 @@ TEST(CheckCli, WarnsAboutGoalsTheJointsCannotSpan) {
   EXPECT_NE(text.find("coupling has rank < 3 at the start"), std::string::npos) << text;
 }
 
+// PlannedMission is not empty: missions/ holds 9 planning missions (and 3 control ones).
+TEST(PlannedMissionSuite, CoversEveryShippedPlanningMission) { EXPECT_GE(shippedMissions().size(), 9u); }
+
 }  // namespace
 }  // namespace rnsplan

@@ -103,19 +103,19 @@ double peakEffortFraction(const RobotModel& model, const TimedPiece& timed, cons
 }
 
 TEST(Topp, EffortLimitsBindAndTheTorquesStayWithinThem) {
-  RNSPLAN_LOAD_SHIPPED_OR_SKIP(model, "servicer7");
-  const PathPiece path = curvedArmPath(*model);
-  Workspace ws(*model);
-  TimingLimits lim = armLimits(*model);
+  const RobotModel model = test::loadShippedRobot("servicer7");
+  const PathPiece path = curvedArmPath(model);
+  Workspace ws(model);
+  TimingLimits lim = armLimits(model);
   const TimedPiece free = timeParametrize(path, lim);
   Eigen::VectorXd tau_free;
-  peakEffortFraction(*model, free, Eigen::VectorXd::Constant(model->numJoints(), INFINITY), &tau_free);
+  peakEffortFraction(model, free, Eigen::VectorXd::Constant(model.numJoints(), INFINITY), &tau_free);
   // Effort limits at 10 % of the torques the kinematic limits alone lead to: they must bind.
-  lim.effort = Eigen::VectorXd::Constant(model->numJoints(), INFINITY);
+  lim.effort = Eigen::VectorXd::Constant(model.numJoints(), INFINITY);
   for (int j = 0; j < 7; ++j) lim.effort(j) = 0.1 * tau_free(j);
-  const TimedPiece slow = timeParametrize(path, lim, *model, ws);
+  const TimedPiece slow = timeParametrize(path, lim, model, ws);
   EXPECT_GT(slow.duration(), 1.2 * free.duration());
-  const double peak = peakEffortFraction(*model, slow, lim.effort);
+  const double peak = peakEffortFraction(model, slow, lim.effort);
   // The rows hold at five points per interval (ends, quarters, midpoint); between them the torque of
   // the 0.01-long Hermite interval departs from its quadratic fit by O(ds^3): observed
   // 1 + 2e-6; the greedy forward pass makes some limit active on every interval, so the peak
@@ -131,30 +131,30 @@ TEST(Topp, EffortLimitsBindAndTheTorquesStayWithinThem) {
 }
 
 TEST(Topp, RetimingLeavesTheAttitudeUnchanged) {
-  RNSPLAN_LOAD_SHIPPED_OR_SKIP(model, "servicer7");
-  const PathPiece path = curvedArmPath(*model);
-  Workspace ws(*model);
-  TimingLimits lim = armLimits(*model);
+  const RobotModel model = test::loadShippedRobot("servicer7");
+  const PathPiece path = curvedArmPath(model);
+  Workspace ws(model);
+  TimingLimits lim = armLimits(model);
   const TimedPiece a = timeParametrize(path, lim);
-  lim.effort = Eigen::VectorXd::Constant(model->numJoints(), 2.0);  // binds: a different timing
-  const TimedPiece b = timeParametrize(path, lim, *model, ws);
+  lim.effort = Eigen::VectorXd::Constant(model.numJoints(), 2.0);  // binds: a different timing
+  const TimedPiece b = timeParametrize(path, lim, model, ws);
   ASSERT_GT(b.duration(), 1.1 * a.duration());
   // The base rotation of this (not reactionless) path, integrated in time along each timing
   // and in s along the path itself. The time integrands have kinks where s_ddot switches, so
   // RK4 is second order there: 40 000 steps leave ~1e-10 rad.
   const auto inTime = [&](const TimedPiece& p) {
-    return integrateBaseAttitude(*model, ws, [&](double t, Eigen::VectorXd& q, Eigen::VectorXd& dq) { p.evaluate(t, q, dq); },
+    return integrateBaseAttitude(model, ws, [&](double t, Eigen::VectorXd& q, Eigen::VectorXd& dq) { p.evaluate(t, q, dq); },
                                  0.0, p.duration(), 40000, Eigen::Quaterniond::Identity());
   };
   const Eigen::Quaterniond in_s = integrateBaseAttitude(
-      *model, ws, [&](double s, Eigen::VectorXd& q, Eigen::VectorXd& dq) { q = path.at(s), dq = path.slope(s); }, 0.0,
+      model, ws, [&](double s, Eigen::VectorXd& q, Eigen::VectorXd& dq) { q = path.at(s), dq = path.slope(s); }, 0.0,
       path.length(), 4000, Eigen::Quaterniond::Identity());
   const double turned = Eigen::AngleAxisd(in_s).angle();
   ASSERT_GT(turned, 1e-3);  // the path does rotate the base
   EXPECT_LT(Eigen::AngleAxisd(inTime(a).inverse() * in_s).angle(), 1e-9);
   EXPECT_LT(Eigen::AngleAxisd(inTime(b).inverse() * in_s).angle(), 1e-9);
-  lim.jerk = Eigen::VectorXd::Constant(model->numJoints(), 1.0);  // and a third, jerk-smoothed
-  EXPECT_LT(Eigen::AngleAxisd(inTime(timeParametrize(path, lim, *model, ws)).inverse() * in_s).angle(), 1e-9);
+  lim.jerk = Eigen::VectorXd::Constant(model.numJoints(), 1.0);  // and a third, jerk-smoothed
+  EXPECT_LT(Eigen::AngleAxisd(inTime(timeParametrize(path, lim, model, ws)).inverse() * in_s).angle(), 1e-9);
 }
 
 // Largest change of the mean acceleration between neighbouring intervals of samples taken
@@ -173,14 +173,14 @@ void accelerationSteps(const TimedPiece& p, double dt, double& step, double& pea
 }
 
 TEST(Topp, JerkWindowMakesTheAccelerationContinuous) {
-  RNSPLAN_LOAD_SHIPPED_OR_SKIP(model, "servicer7");
-  const PathPiece path = curvedArmPath(*model);
-  TimingLimits lim = armLimits(*model);  // a = 0.5 rad/s^2
+  const RobotModel model = test::loadShippedRobot("servicer7");
+  const PathPiece path = curvedArmPath(model);
+  TimingLimits lim = armLimits(model);  // a = 0.5 rad/s^2
   const double dt = 0.01, jerk = 2.0;
   double raw_step = 0.0, raw_peak = 0.0, step = 0.0, peak = 0.0;
   const TimedPiece raw = timeParametrize(path, lim);
   accelerationSteps(raw, dt, raw_step, raw_peak);
-  lim.jerk = Eigen::VectorXd::Constant(model->numJoints(), jerk);
+  lim.jerk = Eigen::VectorXd::Constant(model.numJoints(), jerk);
   const TimedPiece smooth = timeParametrize(path, lim);
   EXPECT_NEAR(smooth.window, 2.0 * 0.5 / jerk, 1e-15);
   accelerationSteps(smooth, dt, step, peak);

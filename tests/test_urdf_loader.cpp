@@ -564,15 +564,16 @@ TEST(UrdfLoader, StructuralErrorsFromUrdfdomNameTheFile) {
 }
 
 TEST(UrdfLoader, ShippedRobotsLoadWithoutWarnings) {
+  // Every robot of the list is checked: a missing file throws and fails the test.
+  ASSERT_EQ(test::shippedRobotNames().size(), 4u);
   for (const std::string& name : test::shippedRobotNames()) {
     SCOPED_TRACE(name);
-    const std::optional<RobotModel> m = test::loadShippedRobot(name);
-    if (!m) continue;  // not written yet
-    EXPECT_EQ(m->name(), name);
-    EXPECT_TRUE(m->warnings().empty()) << joinNames(m->warnings());
-    EXPECT_GT(m->numJoints(), 0);
-    for (int j = 0; j < m->numJoints(); ++j) {
-      const Body& b = m->jointBody(j);
+    const RobotModel m = test::loadShippedRobot(name);
+    EXPECT_EQ(m.name(), name);
+    EXPECT_TRUE(m.warnings().empty()) << joinNames(m.warnings());
+    EXPECT_GT(m.numJoints(), 0);
+    for (int j = 0; j < m.numJoints(); ++j) {
+      const Body& b = m.jointBody(j);
       if (b.joint_type != JointType::Continuous) {
         EXPECT_LT(b.lower, b.upper) << b.joint_name;
       }

@@ -145,11 +145,11 @@ void expectFieldAllocationFree(const RobotModel& model) {
 }
 
 TEST(NoAlloc, ReactionlessFieldOnTheShippedRobots) {
-  for (const std::string& name : test::shippedRobotNames())
-    if (const std::optional<RobotModel> m = test::loadShippedRobot(name)) {
-      SCOPED_TRACE(name);
-      expectFieldAllocationFree(*m);
-    }
+  ASSERT_EQ(test::shippedRobotNames().size(), 4u);
+  for (const std::string& name : test::shippedRobotNames()) {
+    SCOPED_TRACE(name);
+    expectFieldAllocationFree(test::loadShippedRobot(name));
+  }
 }
 
 TEST(NoAlloc, HotPathOnRandomTrees) {
@@ -163,15 +163,11 @@ TEST(NoAlloc, HotPathOnRandomTrees) {
 }
 
 TEST(NoAlloc, HotPathOnTheShippedRobots) {
-  int found = 0;
+  ASSERT_EQ(test::shippedRobotNames().size(), 4u);
   for (const std::string& name : test::shippedRobotNames()) {
-    const std::optional<RobotModel> m = test::loadShippedRobot(name);
-    if (!m) continue;
-    ++found;
     SCOPED_TRACE(name);
-    expectHotPathAllocationFree(*m);
+    expectHotPathAllocationFree(test::loadShippedRobot(name));
   }
-  if (found == 0) GTEST_SKIP() << "no shipped robot yet";
 }
 
 }  // namespace
