@@ -2,8 +2,8 @@
 // (fixed seeds) and on the four shipped robots: CRBA against RNEA, momentum and kinetic energy
 // against finite-difference link velocities, Jw against a simulated base rotation, the RNS,
 // conservation laws of the simulation, CoM-fixed base placement, the GJM against a
-// finite-difference zero-momentum motion, frame invariance, fixed-joint merging, a planar
-// two-body case against its closed form; the RNS brackets: dHbar/dq and the brackets of the
+// finite-difference zero-momentum motion, forward dynamics against RNEA both ways, frame
+// invariance, fixed-joint merging, a planar two-body case against its closed form; the RNS brackets: dHbar/dq and the brackets of the
 // projector fields against finite differences, the across part against the pointwise identity
 // Hbar [X, Y] = DHbar[Y] X - DHbar[X] Y, a joint loop's displacement against eps^2 [X, Y], and
 // the bracket rank of planar and integrable (symmetric-rotor) cases.
@@ -243,6 +243,45 @@ TEST_P(DynamicsOnRobot, CrbaEqualsRneaColumns) {
       // Both are O(n) sums of products bounded by max|H|: rounding ~ n eps max|H| ~ 1e-14 max|H|.
       EXPECT_LE((column - H.col(k)).cwiseAbs().maxCoeff(), 1e-12 * H.cwiseAbs().maxCoeff()) << "column " << k;
     }
+  }
+}
+
+// Forward dynamics against RNEA, both ways, for the free-floating system with its base, at random
+// states whose base twist is not zero (every velocity term of both algorithms takes part):
+//  - RNEA -> FD: random joint accelerations ddq; the base acceleration dnu0 under no external force
+//    from RNEA alone (its base rows are affine in dnu0 with slope Hb, read off six unit columns),
+//    tau = joint rows of RNEA(q, nu0, dq, dnu0, ddq); FD(q, nu0, dq, tau) must give [dnu0; ddq].
+//    Its rounding is ~ eps cond(H) |a| (LDLT is backward stable; the RNEA inputs are exact to
+//    rounding): cond(H) is asserted below 1e6 (servicer7 and dual7 reach ~2e5 at random
+//    configurations, the random trees less), so 1e-9 relative is >= 5x above it, while any
+//    modelling difference between the two shows at O(1).
+//  - FD -> RNEA: RNEA at FD's accelerations returns [0; tau], a residual that does not depend on
+//    the conditioning: sums of products bounded by max|H| |a| + |f|, so 1e-12 of that.
+TEST_P(DynamicsOnRobot, ForwardDynamicsInvertsRnea) {
+  Workspace ws(model());
+  for (int trial = 0; trial < 4; ++trial) {
+    const VectorXd q = randomConfiguration(model(), rng_);
+    const Vector6d nu0 = twist(randomVector3(rng_, 0.2), randomVector3(rng_, 0.2));
+    const VectorXd dq = randomNormal(n(), rng_, 0.5), ddq = randomNormal(n(), rng_, 1.0);
+    const Vector6d base_force_at_rest = rnea(model(), ws, q, nu0, dq, Vector6d::Zero(), ddq).head<6>();
+    Matrix6d Hb;
+    for (int k = 0; k < 6; ++k)
+      Hb.col(k) = rnea(model(), ws, q, nu0, dq, Vector6d::Unit(k), ddq).head<6>() - base_force_at_rest;
+    const Vector6d dnu0 = -Hb.ldlt().solve(base_force_at_rest);
+    const VectorXd f = rnea(model(), ws, q, nu0, dq, dnu0, ddq);
+    const VectorXd tau = f.tail(n());
+    FreeFloatingState x;
+    x.q = q, x.nu0 = nu0, x.dq = dq;
+    const VectorXd a = forwardDynamics(model(), ws, x, tau);
+    const VectorXd expected = stacked(dnu0, ddq);
+    const MatrixXd H = crba(model(), ws, q);
+    const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(H, Eigen::EigenvaluesOnly);
+    ASSERT_LT(eig.eigenvalues()(n() + 5), 1e6 * eig.eigenvalues()(0)) << "cond(H) beyond the tolerance's reasoning";
+    EXPECT_LE((a - expected).norm(), 1e-9 * expected.norm()) << "cond(H) " << eig.eigenvalues()(n() + 5) / eig.eigenvalues()(0) << "\nFD " << a.transpose() << "\nRNEA " << expected.transpose();
+    VectorXd generalized_force(6 + n());
+    generalized_force << Vector6d::Zero(), tau;
+    const VectorXd residual = rnea(model(), ws, q, nu0, dq, a.head<6>(), a.tail(n())) - generalized_force;
+    EXPECT_LE(residual.norm(), 1e-12 * (H.cwiseAbs().maxCoeff() * a.norm() + f.norm())) << residual.transpose();
   }
 }
 
