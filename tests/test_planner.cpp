@@ -536,7 +536,7 @@ TEST(PlannedMissionSuite, CoversEveryShippedPlanningMission) { EXPECT_GE(shipped
 // solved, and the attitude error, from the plan's own integration and from simulate's independent
 // one, within reaction.attitude_tolerance_rad. The budget is work: at most 1e5 propagations
 // (each algorithm solves it in 1e3 .. 3e4). kpiece runs seed 4: with seeds 1-3 its path is found
-// but its time parametrization does not end (an open issue).
+// but cannot be timed (the next test).
 class EveryPlannerAlgorithm : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryPlannerAlgorithm, SolvesASmallShippedMissionWithinTheAttitudeTolerance) {
@@ -556,6 +556,26 @@ TEST_P(EveryPlannerAlgorithm, SolvesASmallShippedMissionWithinTheAttitudeToleran
   const nlohmann::json sim = nlohmann::json::parse(slurp(dir + "/sim.json"));
   EXPECT_TRUE(sim["within_limits"].get<bool>());
   EXPECT_LE(sim["attitude_error_rad_max"].get<double>(), tolerance);
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(std::filesystem::path(path).parent_path());
+}
+
+// A found path whose time parametrization stops inside it (admissible speed zero, duration
+// infinite: kpiece's path of planar3-reach at seed 1) is refused with its reason, exit 1 and
+// no trajectory, instead of the timing's limit check stepping through an endless profile (the
+// plan never ended).
+TEST(PlannerTiming, APathThatCannotBeTimedIsRefusedWithItsReason) {
+  const std::string path = writeMission("planar3-reach", [&](nlohmann::json& m) {
+    m["planner"]["algorithm"] = "kpiece";
+    m["planner"]["max_propagations"] = 100000;
+    m["planner"]["seed"] = 1;
+  });
+  const std::string dir = tempDir("untimeable");
+  ASSERT_EQ(runCli("plan " + path + " -o " + dir + " --quiet --time-limit 600"), 1);
+  const nlohmann::json report = nlohmann::json::parse(slurp(dir + "/report.json"));
+  EXPECT_FALSE(report["solved"].get<bool>());
+  EXPECT_NE(report["tasks"][0]["reason"].get<std::string>().find("cannot be timed"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/trajectory.csv"));
   std::filesystem::remove_all(dir);
   std::filesystem::remove_all(std::filesystem::path(path).parent_path());
 }

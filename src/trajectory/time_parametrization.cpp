@@ -315,7 +315,11 @@ TimedPiece timed(const PathPiece& path, const TimingLimits& limits, const RobotM
     TimedPiece out = topp(path, base, scale);
     out.window = window;
     integrateProfile(out);
-    if (window == 0.0 || round + 1 == kSmoothingRounds || !lowerWhereExceeded(out, limits, model, ws, scale)) return out;
+    // A profile that stops inside the path (zero admissible speed) has no finite duration to
+    // check; the caller refuses it.
+    if (window == 0.0 || round + 1 == kSmoothingRounds || !std::isfinite(out.duration()) ||
+        !lowerWhereExceeded(out, limits, model, ws, scale))
+      return out;
   }
 }
 
