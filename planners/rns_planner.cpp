@@ -218,10 +218,37 @@ class DirectedSampler : public oc::DirectedControlSampler {
   ompl::RNG rng_;
 };
 
+// OMPL 1.5's SST deletes its witnesses without freeing their state and control (SST::freeMemory
+// deletes the Witness objects only; the states come from SST::findClosestWitness), a leak that
+// LeakSanitizer reports for every plan with "sst". They are freed here first, before SST's own
+// clear() and destructor delete the objects.
+class WitnessFreeingSst : public oc::SST {
+ public:
+  using oc::SST::SST;
+  ~WitnessFreeingSst() override { freeWitnessStates(); }
+  void clear() override {
+    freeWitnessStates();
+    oc::SST::clear();
+  }
+
+ private:
+  void freeWitnessStates() {
+    if (!witnesses_) return;
+    std::vector<Motion*> witnesses;
+    witnesses_->list(witnesses);
+    for (Motion* w : witnesses) {
+      if (w->state_) si_->freeState(w->state_);
+      if (w->control_) siC_->freeControl(w->control_);
+      w->state_ = nullptr;
+      w->control_ = nullptr;
+    }
+  }
+};
+
 ob::PlannerPtr makePlanner(PlannerAlgorithm a, const oc::SpaceInformationPtr& si) {
   switch (a) {
     case PlannerAlgorithm::Rrt: return std::make_shared<oc::RRT>(si);
-    case PlannerAlgorithm::Sst: return std::make_shared<oc::SST>(si);
+    case PlannerAlgorithm::Sst: return std::make_shared<WitnessFreeingSst>(si);
     case PlannerAlgorithm::Kpiece: return std::make_shared<oc::KPIECE1>(si);
     case PlannerAlgorithm::Est: return std::make_shared<oc::EST>(si);
     case PlannerAlgorithm::Pdst: return std::make_shared<oc::PDST>(si);
