@@ -731,8 +731,8 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
         }
         // The re-integrated path is what gets timed and written: its end must meet the goal.
         report.goal_errors = goal.errors(scratch.ws, q);
-        report.solved = goal.satisfied(report.goal_errors);
         const bool timing_ends = std::isfinite(clock);
+        report.solved = timing_ends && goal.satisfied(report.goal_errors);
         if (!timing_ends)
           report.reason = "the found path cannot be timed: the time parametrization's admissible speed falls to zero "
                           "inside it, so its duration does not end; plan again with another planner.seed or with "
@@ -740,7 +740,6 @@ MissionPlan planMission(const Mission& mission, const MissionScene& scene, const
         else if (!report.solved)
           report.reason = "the re-integrated path ends outside the goal's tolerance (" + goalErrorText(report.goal_errors) +
                           "); q: " + configurationText(model, q);
-        report.solved = report.solved && timing_ends;
         goals[t] = std::make_unique<TaskGoal>(goal);
         systems.push_back(std::move(sys));
       }
